@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.22)
+project(augmap VERSION 0.1.0
+        DESCRIPTION "Real-time human-in-the-loop augmented 2D mapping"
+        HOMEPAGE_URL "https://example.invalid/augmap"
+        LANGUAGES CXX)
+
+option(AUGMAP_BUILD_APP "Build the Qt application (augmap, Augmap.Core, Augmap.Ui)" ON)
+option(AUGMAP_BUILD_TESTS "Build the test suite" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+
+# Warnings are attached per target through this interface library (no global flags).
+add_library(augmap_warnings INTERFACE)
+target_compile_options(augmap_warnings INTERFACE
+    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion
+    -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual>)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(engine)
+
+if(AUGMAP_BUILD_APP)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Qml Quick QuickControls2)
+    qt_standard_project_setup()
+    add_subdirectory(app)
+    add_subdirectory(qml)
+endif()
+
+if(AUGMAP_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+
+add_subdirectory(packaging)

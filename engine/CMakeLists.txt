@@ -1,0 +1,19 @@
+# augmap_engine: plain C++20, no Qt. Each subfolder adds its sources to this one target.
+add_library(augmap_engine STATIC)
+target_compile_features(augmap_engine PUBLIC cxx_std_20)
+set_target_properties(augmap_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(augmap_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(augmap_engine
+    PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+    PRIVATE augmap_warnings ${OpenCV_LIBS} yaml-cpp ZLIB::ZLIB Threads::Threads)
+target_include_directories(augmap_engine SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+add_subdirectory(core)
+add_subdirectory(grid)
+add_subdirectory(merge)
+add_subdirectory(slam)
+add_subdirectory(sources)
+add_subdirectory(sim)
+add_subdirectory(io)
+add_subdirectory(eval)
+add_subdirectory(pipeline)

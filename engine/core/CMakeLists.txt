@@ -1,0 +1,3 @@
+target_sources(augmap_engine PRIVATE
+    pose2d.h
+    sensor_types.h)

@@ -1,0 +1,1 @@
+# Sources of engine/eval are added here.

@@ -1,0 +1,67 @@
+#include "grid/occupancy_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace augmap {
+
+OccupancyGrid::OccupancyGrid(const GridInfo& info, std::int8_t fill, int tile_size)
+    : m_info(info), m_dirty(info.width, info.height, tile_size) {
+    if (info.width < 0 || info.height < 0 || !(info.resolution > 0.0))
+        throw std::invalid_argument("OccupancyGrid: bad geometry");
+    m_data.assign(info.cellCount(), fill);
+    m_dirty.markAll();
+}
+
+void OccupancyGrid::set(CellIndex c, std::int8_t v) {
+    auto& cell = m_data[m_info.index(c)];
+    if (cell != v) {
+        cell = v;
+        m_dirty.markCell(c);
+    }
+}
+
+std::int8_t OccupancyGrid::valueAtWorld(double x, double y) const {
+    const CellIndex c = m_info.worldToCell(x, y);
+    return m_info.contains(c) ? at(c) : kUnknown;
+}
+
+OccupancyGrid OccupancyGrid::reembedded(const GridInfo& info, std::int8_t fill) const {
+    if (std::abs(info.resolution - m_info.resolution) > 1e-12)
+        throw std::invalid_argument("OccupancyGrid::reembedded: resolution differs");
+    OccupancyGrid out(info, fill, m_dirty.tileSize());
+    // Offset of the old grid inside the new one, in whole cells (nearest).
+    const int dx = static_cast<int>(std::lround((m_info.origin_x - info.origin_x) / info.resolution));
+    const int dy = static_cast<int>(std::lround((m_info.origin_y - info.origin_y) / info.resolution));
+    const int x0 = std::max(0, dx), x1 = std::min(info.width, dx + m_info.width);
+    if (x1 <= x0) return out;
+    for (int y = std::max(0, dy); y < std::min(info.height, dy + m_info.height); ++y) {
+        std::memcpy(&out.m_data[info.index({x0, y})], &m_data[m_info.index({x0 - dx, y - dy})],
+                    static_cast<std::size_t>(x1 - x0));
+    }
+    return out;
+}
+
+void OccupancyGrid::markDifferences(const OccupancyGrid& previous) {
+    if (!m_info.sameGeometry(previous.m_info)) {
+        m_dirty.markAll();
+        return;
+    }
+    for (int ty = 0; ty < m_dirty.tilesY(); ++ty) {
+        for (int tx = 0; tx < m_dirty.tilesX(); ++tx) {
+            if (m_dirty.isDirty(tx, ty)) continue;
+            const CellRect r = m_dirty.tileRect(tx, ty);
+            for (int y = r.y0; y < r.y1; ++y) {
+                const std::size_t i = m_info.index({r.x0, y});
+                if (std::memcmp(&m_data[i], &previous.m_data[i], static_cast<std::size_t>(r.width()))) {
+                    m_dirty.markRect(r);
+                    break;
+                }
+            }
+        }
+    }
+}
+
+}  // namespace augmap

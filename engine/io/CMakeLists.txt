@@ -1,0 +1,1 @@
+# Sources of engine/io are added here.

@@ -1,0 +1,4 @@
+target_sources(augmap_engine PRIVATE
+    merge_rule.h
+    edit_layer.h edit_layer.cpp
+    merger.h merger.cpp)

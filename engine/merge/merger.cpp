@@ -1,0 +1,81 @@
+#include "merge/merger.h"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace augmap {
+namespace {
+
+// Table I for u = 0, indexed by g + 128 (only -1..100 valid).
+constexpr std::array<MergedCell, 256> makeUneditedTable() {
+    std::array<MergedCell, 256> t{};
+    for (int g = -1; g <= 100; ++g) t[static_cast<std::size_t>(g + 128)] = mergeCell(g, kEditNone);
+    return t;
+}
+constexpr auto kUnedited = makeUneditedTable();
+
+void validateRobotMap(const OccupancyGrid& g) {
+    const auto& d = g.data();
+    for (std::size_t i = 0; i < d.size(); ++i) {
+        if (!isValidOccupancy(d[i])) {
+            const CellIndex c = g.info().cellAt(i);
+            throw std::invalid_argument("robot map value " + std::to_string(d[i]) + " at cell (" +
+                                        std::to_string(c.x) + ", " + std::to_string(c.y) +
+                                        ") is outside -1..100");
+        }
+    }
+}
+
+}  // namespace
+
+void Merger::setEdits(EditLayer u) { m_edits = std::move(u); }
+
+void Merger::applyChanges(std::span<const EditChange> changes, double resolution) {
+    if (!m_edits) m_edits.emplace(resolution);
+    if (std::abs(m_edits->resolution() - resolution) > 1e-12)
+        throw EditError("edit changes at a resolution different from the edit layer's");
+    for (const auto& c : changes) {
+        if (!isValidEdit(c.value))
+            throw EditError("edit value " + std::to_string(c.value) +
+                            " is not one of 0, 100, -100");
+    }
+    for (const auto& c : changes) m_edits->apply(c);
+}
+
+MergeResult Merger::merge(const OccupancyGrid& g) const {
+    validateRobotMap(g);
+    MergeResult r;
+    if (!m_edits) {  // first step: U = M = H = G
+        r.m = g;
+        r.h = g;
+        return r;
+    }
+    if (std::abs(m_edits->resolution() - g.info().resolution) > 1e-12)
+        throw std::invalid_argument("robot map resolution differs from the edit layer's");
+    const GridInfo& info = g.info();
+    r.m = OccupancyGrid(info, kUnknown);
+    r.h = OccupancyGrid(info, kUnknown);
+    const auto& gd = g.data();
+    auto& md = r.m.mutableData();
+    auto& hd = r.h.mutableData();
+    for (std::size_t i = 0; i < gd.size(); ++i) {
+        const MergedCell c = kUnedited[static_cast<std::size_t>(gd[i] + 128)];
+        md[i] = c.m;
+        hd[i] = c.h;
+    }
+    r.edited.reserve(m_edits->size());
+    for (const auto& [w, u] : m_edits->cells()) {
+        const CellIndex c = info.fromWorldCell(w);
+        if (!info.contains(c)) continue;
+        const std::size_t i = info.index(c);
+        const MergedCell mc = mergeCell(gd[i], u);
+        md[i] = mc.m;
+        hd[i] = mc.h;
+        r.edited.push_back(i);
+    }
+    return r;
+}
+
+}  // namespace augmap

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "grid/occupancy_grid.h"
+#include "merge/edit_layer.h"
+
+namespace augmap {
+
+// M (handed back to the mapper) and H (shown to the operator), both in G's geometry.
+struct MergeResult {
+    OccupancyGrid m;
+    OccupancyGrid h;
+    // Grid indices of the cells where an edit is in force (u != 0) inside G.
+    std::vector<std::size_t> edited;
+};
+
+// Folds the operator's edit layer U into each new robot map G by Table I (merge_rule.h).
+// Before the first U arrives, M = H = G. Afterwards the last U stays in force until replaced.
+class Merger {
+public:
+    // Replaces U. The layer's resolution must match every later G.
+    void setEdits(EditLayer u);
+    // Applies incremental changes to U (the first call also counts as receiving U).
+    void applyChanges(std::span<const EditChange> changes, double resolution);
+    // True once any U has been received.
+    bool hasEdits() const { return m_edits.has_value(); }
+    const EditLayer* edits() const { return m_edits ? &*m_edits : nullptr; }
+
+    // Merges robot map g. Throws std::invalid_argument if g holds a value outside -1..100 or its
+    // resolution differs from U's.
+    MergeResult merge(const OccupancyGrid& g) const;
+
+private:
+    std::optional<EditLayer> m_edits;
+};
+
+}  // namespace augmap

@@ -1,0 +1,2 @@
+target_sources(augmap_engine PRIVATE
+    mapping_pipeline.h mapping_pipeline.cpp)

@@ -1,0 +1,56 @@
+#include "pipeline/mapping_pipeline.h"
+
+#include <stdexcept>
+
+namespace augmap {
+
+MappingPipeline::MappingPipeline(std::unique_ptr<SensorSource> source,
+                                 std::unique_ptr<Mapper> mapper, PipelineConfig cfg)
+    : m_source(std::move(source)), m_mapper(std::move(mapper)), m_cfg(cfg) {
+    if (!m_source || !m_mapper) throw std::invalid_argument("MappingPipeline: null source or mapper");
+}
+
+std::optional<MapUpdate> MappingPipeline::step() {
+    if (m_finished) return std::nullopt;
+    std::optional<SensorReading> r = m_source->next();
+    if (!r) {
+        m_finished = true;
+        return std::nullopt;
+    }
+    bool scanned = false;
+    if (auto* scan = std::get_if<LaserScan>(&*r)) {
+        m_stamp = scan->stamp;
+        m_mapper->addScan(*scan);
+        m_last_scan = std::move(*scan);
+        ++m_scans;
+        scanned = true;
+    } else if (auto* imu = std::get_if<Imu>(&*r)) {
+        m_stamp = imu->stamp;
+        m_mapper->addImu(*imu);
+    } else if (auto* odom = std::get_if<Odometry>(&*r)) {
+        m_stamp = odom->stamp;
+    }
+    if (scanned && m_stamp - m_last_publish >= m_cfg.publish_period) return publish();
+    return std::nullopt;
+}
+
+MapUpdate MappingPipeline::publish() {
+    m_last_publish = m_stamp;
+    MapUpdate u;
+    auto g = std::make_shared<OccupancyGrid>(m_mapper->map());
+    MergeResult mr = m_merger.merge(*g);
+    if (!mr.edited.empty()) m_mapper->mapOver(mr.m, mr.edited);
+    u.robot = std::move(g);
+    u.merged = std::make_shared<const OccupancyGrid>(std::move(mr.h));
+    u.pose = m_mapper->pose();
+    u.trajectory = m_mapper->trajectory();
+    u.last_scan = m_last_scan;
+    u.stamp = m_stamp;
+    u.scans_processed = m_scans;
+    u.map_updates = ++m_publications;
+    u.health = m_mapper->health();
+    u.progress = m_source->progress();
+    return u;
+}
+
+}  // namespace augmap

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "merge/merger.h"
+#include "slam/mapper.h"
+#include "sources/sensor_source.h"
+
+namespace augmap {
+
+// One published cycle: G from the mapper, M and H from the merger, and what the robot saw.
+struct MapUpdate {
+    std::shared_ptr<const OccupancyGrid> robot;   // G
+    std::shared_ptr<const OccupancyGrid> merged;  // H (operator's view)
+    Pose2D pose;
+    std::vector<TimedPose> trajectory;
+    LaserScan last_scan;
+    double stamp = 0.0;  // sensor time of the last reading in this update
+    std::size_t scans_processed = 0;
+    std::size_t map_updates = 0;  // count of published maps so far (this one included)
+    MapperHealth health;
+    double progress = 0.0;
+};
+
+struct PipelineConfig {
+    double publish_period = 0.5;  // seconds of sensor time between published maps
+};
+
+// Source -> Mapper -> Merger, one reading at a time. Owned by one thread (the app's worker or
+// the CLI); it shares nothing. G is published at most every publish_period of sensor time; each
+// publication merges G with the current U, hands M back to the mapper and yields H.
+class MappingPipeline {
+public:
+    MappingPipeline(std::unique_ptr<SensorSource> source, std::unique_ptr<Mapper> mapper,
+                    PipelineConfig cfg = {});
+
+    // Consumes one reading. Returns an update when a map publication fell due.
+    // Returns nullopt (and sets finished()) at the end of the stream.
+    std::optional<MapUpdate> step();
+    // Publishes now, whatever the period (used at the end of a run and after a new U).
+    MapUpdate publish();
+    bool finished() const { return m_finished; }
+    // Sensor time of the last reading consumed.
+    double stamp() const { return m_stamp; }
+
+    // Replaces U; takes effect at the next publication.
+    void setEdits(EditLayer u) { m_merger.setEdits(std::move(u)); }
+    void applyEditChanges(std::span<const EditChange> c, double resolution) {
+        m_merger.applyChanges(c, resolution);
+    }
+    void resetPose(const Pose2D& p) { m_mapper->resetPose(p); }
+
+    const Merger& merger() const { return m_merger; }
+    const Mapper& mapper() const { return *m_mapper; }
+    const SensorSource& source() const { return *m_source; }
+    std::size_t scansProcessed() const { return m_scans; }
+
+private:
+    std::unique_ptr<SensorSource> m_source;
+    std::unique_ptr<Mapper> m_mapper;
+    PipelineConfig m_cfg;
+    Merger m_merger;
+    bool m_finished = false;
+    double m_stamp = 0.0;
+    double m_last_publish = -1e300;
+    std::size_t m_scans = 0;
+    std::size_t m_publications = 0;
+    LaserScan m_last_scan;
+};
+
+}  // namespace augmap

@@ -1,0 +1,1 @@
+# Sources of engine/sim are added here.

@@ -1,0 +1,2 @@
+target_sources(augmap_engine PRIVATE
+    sensor_source.h)

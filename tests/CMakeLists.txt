@@ -1,0 +1,36 @@
+# All tests are Qt Test / Qt Quick Test executables registered with CTest, run offscreen.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+
+# Real logs live beside the project in ../shared/data; tests that need them skip when absent.
+set(AUGMAP_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of the shared CARMEN logs (tests skip when it does not exist)")
+
+add_library(augmap_test_support INTERFACE)
+target_include_directories(augmap_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(augmap_test_support INTERFACE
+    AUGMAP_SHARED_DATA="${AUGMAP_SHARED_DATA}"
+    AUGMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+set(AUGMAP_TEST_ENV "QT_QPA_PLATFORM=offscreen")
+
+# augmap_add_test(<name> LABEL <label> SOURCES <files...> [LIBS <targets...>] [TIMEOUT <s>])
+function(augmap_add_test name)
+    cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE augmap_warnings augmap_test_support Qt6::Test ${T_LIBS})
+    set_target_properties(${name} PROPERTIES AUTOMOC ON)
+    add_test(NAME ${name} COMMAND ${name})
+    if(NOT T_TIMEOUT)
+        set(T_TIMEOUT 120)
+    endif()
+    set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT}
+        ENVIRONMENT "${AUGMAP_TEST_ENV}")
+endfunction()
+
+add_subdirectory(engine)
+add_subdirectory(cli)
+if(AUGMAP_BUILD_APP)
+    add_subdirectory(app)
+    add_subdirectory(qml)
+endif()
+add_subdirectory(bench)

@@ -1,0 +1,1 @@
+# Qt Test suites for app/

@@ -1,0 +1,5 @@
+# Engine unit tests (Qt Test as the runner; the engine itself has no Qt).
+augmap_add_test(tst_grid LABEL engine SOURCES tst_grid.cpp LIBS augmap_engine)
+augmap_add_test(tst_merge_rule LABEL engine SOURCES tst_merge_rule.cpp LIBS augmap_engine)
+augmap_add_test(tst_merger LABEL engine SOURCES tst_merger.cpp LIBS augmap_engine)
+augmap_add_test(tst_log_odds_mapper LABEL engine SOURCES tst_log_odds_mapper.cpp LIBS augmap_engine)

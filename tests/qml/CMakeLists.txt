@@ -1,0 +1,1 @@
+# One ctest per tst_*.qml
