@@ -47,17 +47,20 @@ public:
     // A copy of this grid re-embedded into `info` (same resolution): cells keep their world
     // position, cells outside the old extent get `fill`.
     OccupancyGrid reembedded(const GridInfo& info, std::int8_t fill = kUnknown) const;
-    // Marks dirty every tile in which this grid and `previous` differ (all, if geometry differs).
-    void markDifferences(const OccupancyGrid& previous);
 
     friend bool operator==(const OccupancyGrid& a, const OccupancyGrid& b) {
         return a.m_info.sameGeometry(b.m_info) && a.m_data == b.m_data;
     }
 
 private:
+    friend DirtyTiles changedTiles(const OccupancyGrid&, const OccupancyGrid*, int);
     GridInfo m_info;
     std::vector<std::int8_t> m_data;
     DirtyTiles m_dirty;
 };
+
+// The tiles (tile_size cells square) in which `now` differs from `before`; all tiles when
+// `before` is null or has another geometry.
+DirtyTiles changedTiles(const OccupancyGrid& now, const OccupancyGrid* before, int tile_size);
 
 }  // namespace augmap

@@ -47,10 +47,11 @@ private slots:
         OccupancyGrid a(info, 0);
         OccupancyGrid b = a;
         b.mutableData()[info.index({520, 300})] = 100;
-        b.clearDirty();
-        b.markDifferences(a);
-        QCOMPARE(b.dirty().count(), 1);
-        QVERIFY(b.dirty().isDirty(2, 1));
+        const DirtyTiles d = changedTiles(b, &a, 256);
+        QCOMPARE(d.count(), 1);
+        QVERIFY(d.isDirty(2, 1));
+        QVERIFY(changedTiles(b, nullptr, 256).all());
+        QVERIFY(changedTiles(b, &b, 256).count() == 0);
     }
     void reembedKeepsWorldPositions() {
         GridInfo info{0.05, 0.0, 0.0, 10, 10};
