@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/sensor_types.h"
 
@@ -20,6 +21,11 @@ public:
     virtual std::string description() const = 0;
     // Number of malformed input lines skipped so far.
     virtual std::size_t skippedLines() const { return 0; }
+    // "file:line: what" for each skipped line, oldest first (may be capped).
+    virtual const std::vector<std::string>& warnings() const {
+        static const std::vector<std::string> none;
+        return none;
+    }
 };
 
 }  // namespace augmap
