@@ -1,1 +1,10 @@
-# Sources of engine/sim are added here.
+# The lab simulator: world, sensors, scripted tour, scenario files, ground-truth map.
+target_sources(augmap_engine PRIVATE
+    sim_random.h
+    world.h world.cpp
+    lidar.h lidar.cpp
+    odometry_sim.h odometry_sim.cpp
+    tour.h tour.cpp
+    scenario.h scenario.cpp
+    simulator.h simulator.cpp
+    ground_truth.h ground_truth.cpp)

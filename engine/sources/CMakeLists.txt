@@ -1,2 +1,3 @@
 target_sources(augmap_engine PRIVATE
-    sensor_source.h)
+    sensor_source.h
+    simulator_source.h simulator_source.cpp)
