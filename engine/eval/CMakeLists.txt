@@ -1,1 +1,3 @@
 # Sources of engine/eval are added here.
+target_sources(augmap_engine PRIVATE
+    trajectory_eval.h trajectory_eval.cpp)

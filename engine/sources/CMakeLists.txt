@@ -1,3 +1,5 @@
 target_sources(augmap_engine PRIVATE
     sensor_source.h
     simulator_source.h simulator_source.cpp)
+target_sources(augmap_engine PRIVATE
+    carmen_log_source.h carmen_log_source.cpp)

@@ -1,0 +1,78 @@
+#pragma once
+
+#include <cstddef>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/pose2d.h"
+#include "core/sensor_types.h"
+#include "sources/sensor_source.h"
+
+namespace augmap {
+
+// How a CARMEN log is read. Beam geometry of lines that do not carry it (FLASER) comes from
+// the beam count (n beams spread over 180 deg, step pi / (n - 1); 1080/1081 beams over 270 deg)
+// unless overridden here.
+struct CarmenOptions {
+    std::optional<double> fov;                 // override: field of view, radians
+    std::optional<double> start_angle;         // override: angle of the first beam, radians
+    double max_range = 80.0;                   // FLASER: readings >= this are "no return"
+    std::optional<double> max_range_override;  // replaces the range carried by ROBOTLASER/RAWLASER
+    Pose2D laser_offset;                       // laser pose on the base when the line carries none
+    bool emit_odometry = true;                 // also yield ODOM lines as Odometry readings
+    std::size_t max_warnings = 1000;           // warnings kept (skippedLines() counts them all)
+};
+
+// A CARMEN log (plain or gzip) as a SensorSource: FLASER, ROBOTLASER1 and RAWLASER1..4 become
+// LaserScans (odom filled; RAWLASER poses interpolated from ODOM lines at the scan stamp), ODOM
+// lines Odometry readings. Malformed lines are skipped with a "file:line: message" warning.
+class CarmenLogSource final : public SensorSource {
+public:
+    // Opens `path`; throws std::runtime_error naming the file when it cannot be opened.
+    explicit CarmenLogSource(const std::string& path, CarmenOptions opts = {});
+    ~CarmenLogSource() override;
+    CarmenLogSource(const CarmenLogSource&) = delete;
+    CarmenLogSource& operator=(const CarmenLogSource&) = delete;
+
+    std::optional<SensorReading> next() override;
+    double progress() const override;
+    std::string description() const override { return m_path; }
+    std::size_t skippedLines() const override { return m_skipped; }
+    // The warnings of skipped lines so far ("mit-csail.clf.gz:123: FLASER: expected ...").
+    const std::vector<std::string>& warnings() const { return m_warnings; }
+    // Line number of the last line read (1-based).
+    std::size_t lineNumber() const { return m_line_no; }
+
+private:
+    struct Pending {
+        SensorReading reading;
+        bool needs_pose = false;  // a RAWLASER scan waiting for the ODOM after its stamp
+    };
+    bool readLine(std::string& line);
+    void parseLine(const std::string& line);
+    void warn(const std::string& what);
+    void resolvePending(bool at_end);
+    Pose2D odomAt(double stamp, bool at_end, bool* ok) const;
+
+    std::string m_path, m_basename;
+    CarmenOptions m_opts;
+    void* m_file = nullptr;  // gzFile
+    std::size_t m_file_size = 0;
+    std::size_t m_line_no = 0;
+    std::size_t m_skipped = 0;
+    bool m_eof = false;
+    std::vector<std::string> m_warnings;
+    std::deque<Pending> m_queue;
+    std::deque<Odometry> m_odom_history;  // recent ODOM readings for interpolation
+};
+
+// Opens a CARMEN log as a SensorSource; throws std::runtime_error naming the file on failure.
+std::unique_ptr<SensorSource> openCarmenLog(const std::string& path, CarmenOptions opts = {});
+
+// Reads every LaserScan of a CARMEN log (convenience for evaluation and tests).
+std::vector<LaserScan> readCarmenScans(const std::string& path, CarmenOptions opts = {});
+
+}  // namespace augmap
