@@ -384,4 +384,16 @@ std::string findScenario(const std::string& nameOrPath,
         "no such scenario (searched: " + (searched.empty() ? "nothing" : searched) + ")");
 }
 
+std::vector<std::string> listScenarios(const std::vector<std::string>& searchDirs) {
+    namespace fs = std::filesystem;
+    std::set<std::string> names;
+    for (const std::string& dir : searchDirs) {
+        std::error_code ec;
+        for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+            if (it->path().extension() == ".json" && it->is_regular_file(ec))
+                names.insert(it->path().stem().string());
+    }
+    return {names.begin(), names.end()};
+}
+
 }  // namespace augmap

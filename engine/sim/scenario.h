@@ -50,5 +50,8 @@ Scenario loadScenario(const std::string& path);
 // Resolves a scenario name ("lab" -> <dir>/lab.json, first dir that has it) or an existing
 // path. Throws ScenarioError listing the directories searched when nothing is found.
 std::string findScenario(const std::string& nameOrPath, const std::vector<std::string>& searchDirs);
+// Names of the scenarios (*.json stems) in the given directories, sorted, without duplicates;
+// missing directories are skipped.
+std::vector<std::string> listScenarios(const std::vector<std::string>& searchDirs);
 
 }  // namespace augmap

@@ -1,6 +1,7 @@
 #include "sim/simulator.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace augmap {
 
@@ -25,6 +26,9 @@ Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed
       m_lidar_rng(m_seed, kLidarStream),
       m_odometry_rng(m_seed, kOdometryStream),
       m_imu_rng(m_seed, kImuStream) {
+    if (!(scenario.lidar.rate_hz > 0.0 && scenario.odometry.rate_hz > 0.0 &&
+          scenario.imu.rate_hz > 0.0))
+        throw std::invalid_argument("simulator: sensor rates must be positive");
     std::stable_sort(m_moves.begin(), m_moves.end(),
                      [](const MoveEvent& a, const MoveEvent& b) { return a.t < b.t; });
     m_duration = m_driver.plannedDuration();

@@ -20,6 +20,7 @@ namespace augmap {
 class Simulator {
 public:
     // Starts the scenario at t = 0; `seed` replaces the scenario's seed when given.
+    // Throws std::invalid_argument when a sensor rate is not positive.
     explicit Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed = {});
 
     // The next reading, or nullopt once the tour has ended.

@@ -306,7 +306,14 @@ private slots:
                 ++readings;
                 // The scripted robot stays in free space of the ground truth.
                 const Pose2D p = src.truePose();
-                QVERIFY2(gt.valueAtWorld(p.x, p.y) == 0,
+                const double clearance = 0.2;  // a robot of radius 0.2 m fits
+                bool fits = true;
+                for (int k = 0; k < 8; ++k) {
+                    const double a = k * std::numbers::pi / 4;
+                    fits = fits && gt.valueAtWorld(p.x + clearance * std::cos(a),
+                                                   p.y + clearance * std::sin(a)) == 0;
+                }
+                QVERIFY2(fits && gt.valueAtWorld(p.x, p.y) == 0,
                          (name + " robot off free space at t=" + std::to_string(stampOf(*r)) +
                           " (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")")
                              .c_str());
@@ -324,6 +331,10 @@ private slots:
         const std::string lab = findScenario("lab", {"/nonexistent", kScenarioDir});
         QCOMPARE(std::filesystem::path(lab).filename().string(), std::string("lab.json"));
         QCOMPARE(findScenario(lab, {}), lab);
+        const std::vector<std::string> names = listScenarios({kScenarioDir, "/nonexistent"});
+        QVERIFY(std::find(names.begin(), names.end(), "lab") != names.end());
+        QVERIFY(std::find(names.begin(), names.end(), "building") != names.end());
+        QVERIFY(std::is_sorted(names.begin(), names.end()));
         try {
             findScenario("no-such-world", {kScenarioDir});
             QFAIL("expected ScenarioError");
