@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 #include "core/pose2d.h"
@@ -13,7 +14,7 @@ namespace augmap {
 // A planar scanning LIDAR mounted on the robot.
 struct LidarConfig {
     double height = 0.30;           // scan plane above the floor, metres
-    double fov = 3.14159265358979;  // field of view, radians, centred on the laser's x axis
+    double fov = std::numbers::pi;  // field of view, radians, centred on the laser's x axis
     int beams = 361;
     double range_min = 0.05;
     double range_max = 12.0;           // a reading of range_max means "no return"

@@ -26,6 +26,28 @@ private:
     std::string m_field;
 };
 
+// Scenario files (JSON; lengths in metres, times in seconds, angles in degrees where the key
+// ends in _deg; unknown keys are errors; every section but "world" and "tour" is optional):
+//   name, description, seed (unsigned), robot {height}, ground_truth {resolution}
+//   world {
+//     interior: [[[x,y],...], ...]   free space of the building (default: walls' bounding box)
+//     walls: [{id, from:[x,y], to:[x,y] | points:[[x,y],...], thickness=0.15, z=[0,2.5],
+//              material="opaque"|"glass", seen_rotation_deg, seen_offset:[dx,dy]}]
+//     obstacles: [{id, box:{center, size, yaw_deg} | polygon:[[x,y],...], z:[z_min,z_max],
+//                  material, movable=false, seen_rotation_deg, seen_offset}]
+//   }
+//   lidar {height, fov_deg, beams, range_min, range_max, noise_sigma, outlier_probability,
+//          rate_hz, offset {x, y, theta_deg}}
+//   odometry {rate_hz, translation_noise, rotation_noise, rotation_per_translation_noise,
+//             translation_bias, rotation_bias, heading_drift}
+//   imu {rate_hz, noise_sigma, bias}
+//   tour {start {x, y, theta_deg}, waypoints:[[x,y],...], max_linear_speed,
+//         max_angular_speed_deg, waypoint_tolerance, max_duration}
+//   events: [{type:"slip", t0, t1, angular_velocity_deg}
+//            | {type:"move", t, obstacle, to:[x,y], rotate_deg} | {type:"remove", t, obstacle}]
+// "seen_*" make the LIDAR see the geometry turned about its centroid / shifted (skewed walls);
+// walls are extended by half their thickness at both ends so that corners close.
+
 // Everything a simulated run needs: the world, the robot's sensors, its tour and the script.
 struct Scenario {
     std::string name;         // e.g. "lab"

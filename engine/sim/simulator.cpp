@@ -56,10 +56,6 @@ std::optional<SensorReading> Simulator::next() {
     const double t_imu = static_cast<double>(m_imu_count) / m_imu.config().rate_hz;
     const double t_laser = static_cast<double>(m_laser_count) / m_lidar.config().rate_hz;
     const double t = std::min({t_odom, t_imu, t_laser});
-    if (m_driver.finished() && t > m_driver.finishTime()) {
-        m_finished = true;
-        return std::nullopt;
-    }
     advanceTo(t);
     if (m_driver.finished() && t > m_driver.finishTime()) {
         m_finished = true;

@@ -23,15 +23,15 @@ const Obstacle* World::find(const std::string& id) const {
     return it == m_obstacles.end() ? nullptr : &*it;
 }
 
-Obstacle& World::get(const std::string& id) {
+std::vector<Obstacle>::iterator World::locate(const std::string& id) {
     const auto it = std::find_if(m_obstacles.begin(), m_obstacles.end(),
                                  [&](const Obstacle& o) { return o.id == id; });
     if (it == m_obstacles.end()) throw std::invalid_argument("no obstacle '" + id + "'");
-    return *it;
+    return it;
 }
 
 void World::moveObstacle(const std::string& id, const Eigen::Vector2d& to, double rotate) {
-    Obstacle& o = get(id);
+    Obstacle& o = *locate(id);
     const Eigen::Vector2d pivot = polygonCentroid(o.footprint);
     const Eigen::Vector2d shift = to - pivot;
     o.footprint = transformPolygon(o.footprint, pivot, rotate, shift);
@@ -41,8 +41,7 @@ void World::moveObstacle(const std::string& id, const Eigen::Vector2d& to, doubl
 }
 
 void World::removeObstacle(const std::string& id) {
-    const Obstacle& o = get(id);
-    m_obstacles.erase(m_obstacles.begin() + (&o - m_obstacles.data()));
+    m_obstacles.erase(locate(id));
     ++m_revision;
 }
 

@@ -20,8 +20,8 @@ enum class Material {
 // [z_min, z_max] metres above the floor.
 struct Obstacle {
     std::string id;
-    bool is_wall = false;
-    Polygon2d footprint;  // true geometry, vertices in order (either orientation)
+    bool is_wall = false;  // built from a wall entry (informational: display, statistics)
+    Polygon2d footprint;   // true geometry, vertices in order (either orientation)
     // Geometry the LIDAR sees when it differs from the truth (e.g. a wall that maps skewed).
     std::optional<Polygon2d> seen_footprint;
     double z_min = 0.0;
@@ -80,7 +80,8 @@ public:
     std::uint64_t revision() const { return m_revision; }
 
 private:
-    Obstacle& get(const std::string& id);
+    // The obstacle with this id; throws std::invalid_argument when there is none.
+    std::vector<Obstacle>::iterator locate(const std::string& id);
 
     std::vector<Obstacle> m_obstacles;
     std::vector<Polygon2d> m_interior;
