@@ -138,6 +138,26 @@ private slots:
         QVERIFY(s.ranges[0] != 4.95f);
     }
 
+    void outliersAreRandomShortReadings() {
+        const World w = squareRoom(10.0);
+        LidarConfig cfg;
+        cfg.noise_sigma = 0.0;
+        cfg.outlier_probability = 0.1;
+        LidarSim lidar(cfg);
+        SimRandom rng(3, 1);
+        const std::vector<double> truth = lidar.trueRanges(w, {2.0, 5.0, 0.3});
+        int shorter = 0, total = 0;
+        for (int k = 0; k < 20; ++k) {
+            const LaserScan s = lidar.scan(w, {2.0, 5.0, 0.3}, 0.1 * k, rng);
+            for (std::size_t i = 0; i < s.ranges.size(); ++i, ++total) {
+                QVERIFY(s.ranges[i] >= s.range_min && s.ranges[i] <= truth[i] + 1e-5);
+                if (s.ranges[i] < truth[i] - 0.01) ++shorter;
+            }
+        }
+        const double fraction = static_cast<double>(shorter) / total;
+        QVERIFY2(fraction > 0.08 && fraction < 0.12, std::to_string(fraction).c_str());
+    }
+
     void lidarMissesGlassLowAndHighTablesButSeesChairs() {
         const double wall = 7.95;
         const Eigen::Vector2d ahead(5.0, 5.0);  // 3 m ahead; near face at 2.8 m
