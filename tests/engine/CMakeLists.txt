@@ -6,3 +6,7 @@ augmap_add_test(tst_log_odds_mapper LABEL engine SOURCES tst_log_odds_mapper.cpp
 augmap_add_test(tst_simulator LABEL engine SOURCES tst_simulator.cpp LIBS augmap_engine)
 augmap_add_test(tst_carmen_log_source LABEL engine SOURCES tst_carmen_log_source.cpp LIBS augmap_engine ZLIB::ZLIB)
 augmap_add_test(tst_trajectory_eval LABEL engine SOURCES tst_trajectory_eval.cpp LIBS augmap_engine)
+augmap_add_test(tst_io_atomic LABEL engine SOURCES tst_io_atomic.cpp LIBS augmap_engine)
+augmap_add_test(tst_grid_json LABEL engine SOURCES tst_grid_json.cpp LIBS augmap_engine)
+augmap_add_test(tst_map_yaml LABEL engine SOURCES tst_map_yaml.cpp LIBS augmap_engine ${OpenCV_LIBS})
+target_include_directories(tst_map_yaml SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

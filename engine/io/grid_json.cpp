@@ -1,0 +1,294 @@
+#include "io/grid_json.h"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.h"
+#include "io/json_fields.h"
+
+namespace augmap {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+namespace jf = json_fields;
+
+namespace {
+
+// Builds a DOM of the document except the top-level "data" array, whose elements go straight
+// into an int8 vector (a 4000 x 4000 map would otherwise need a quarter of a gigabyte of DOM).
+class GridSax {
+public:
+    json root;
+    std::vector<std::int8_t> data;
+    bool has_data = false;
+    std::string error;  // set when a handler refuses the document
+    bool syntax_error = false;
+    std::size_t error_position = 0;
+    std::string syntax_message;
+
+    bool null() { return value(nullptr, "null"); }
+    bool boolean(bool b) { return value(b, "a boolean"); }
+    bool number_integer(json::number_integer_t v) {
+        if (m_in_data) return pushData(static_cast<long double>(v), std::to_string(v));
+        return value(v, "");
+    }
+    bool number_unsigned(json::number_unsigned_t v) {
+        if (m_in_data) return pushData(static_cast<long double>(v), std::to_string(v));
+        return value(v, "");
+    }
+    bool number_float(json::number_float_t v, const json::string_t& text) {
+        if (m_in_data) return pushData(static_cast<long double>(v), text);
+        return value(v, "");
+    }
+    bool string(json::string_t& s) { return value(std::move(s), "a string"); }
+    bool binary(json::binary_t& b) { return value(json::binary(std::move(b)), "binary"); }
+    bool start_object(std::size_t) {
+        if (m_in_data) return refuseData("an object");
+        return open(json::object());
+    }
+    bool key(json::string_t& k) {
+        m_key = std::move(k);
+        return true;
+    }
+    bool end_object() {
+        m_stack.pop_back();
+        return true;
+    }
+    bool start_array(std::size_t n) {
+        if (m_in_data) return refuseData("an array");
+        if (m_stack.size() == 1 && m_key == "data" && m_stack.back()->is_object()) {
+            if (has_data) {
+                error = "data appears twice";
+                return false;
+            }
+            has_data = true;
+            m_in_data = true;
+            if (n != static_cast<std::size_t>(-1) && n <= kMaxIoCells) data.reserve(n);
+            return true;
+        }
+        return open(json::array());
+    }
+    bool end_array() {
+        if (m_in_data) {
+            m_in_data = false;
+            return true;
+        }
+        m_stack.pop_back();
+        return true;
+    }
+    bool parse_error(std::size_t position, const std::string&,
+                     const nlohmann::detail::exception& ex) {
+        syntax_error = true;
+        error_position = position;
+        syntax_message = ex.what();
+        return false;
+    }
+
+private:
+    std::vector<json*> m_stack;
+    std::string m_key;
+    bool m_in_data = false;
+
+    json* insert(json v) {
+        if (m_stack.empty()) {
+            root = std::move(v);
+            return &root;
+        }
+        json& top = *m_stack.back();
+        if (top.is_array()) {
+            top.push_back(std::move(v));
+            return &top.back();
+        }
+        json& slot = top[m_key];
+        slot = std::move(v);
+        return &slot;
+    }
+    bool open(json v) {
+        m_stack.push_back(insert(std::move(v)));
+        return true;
+    }
+    template <class T>
+    bool value(T&& v, const char* kind) {
+        if (m_in_data) return refuseData(kind);
+        insert(json(std::forward<T>(v)));
+        return true;
+    }
+    bool refuseData(const char* kind) {
+        error =
+            "data[" + std::to_string(data.size()) + "] must be an integer -128..127, not " + kind;
+        return false;
+    }
+    bool pushData(long double v, const std::string& text) {
+        if (data.size() >= kMaxIoCells) {
+            error = "data has more than " + std::to_string(kMaxIoCells) + " values";
+            return false;
+        }
+        if (v != std::floor(v)) {
+            error = "data[" + std::to_string(data.size()) + "] = " + text +
+                    " is not an integer (int8 expected)";
+            return false;
+        }
+        if (v < -128 || v > 127) {
+            error = "data[" + std::to_string(data.size()) + "] = " + text +
+                    " is outside the int8 range -128..127";
+            return false;
+        }
+        data.push_back(static_cast<std::int8_t>(v));
+        return true;
+    }
+};
+
+RosTime readTime(const json& obj, const jf::Where& where) {
+    jf::object(obj, where);
+    // ROS 1 rosbridge: secs / nsecs; ROS 2: sec / nanosec.
+    const char* s_key = obj.contains("secs") ? "secs" : "sec";
+    const char* n_key = obj.contains("nsecs") ? "nsecs" : "nanosec";
+    RosTime t;
+    t.secs = jf::integer(jf::member(obj, where, s_key), where / s_key,
+                         std::numeric_limits<std::int32_t>::min(),
+                         std::numeric_limits<std::uint32_t>::max());
+    t.nsecs = jf::integer(jf::member(obj, where, n_key), where / n_key, 0, 999'999'999);
+    return t;
+}
+
+double readYaw(const json& orientation, const jf::Where& where) {
+    double q[4];
+    const char* names[4] = {"x", "y", "z", "w"};
+    for (int i = 0; i < 4; ++i)
+        q[i] = jf::number(jf::member(orientation, where, names[i]), where / names[i]);
+    const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (norm == 0.0) return 0.0;  // default-constructed ROS 1 quaternion: identity
+    if (std::abs(norm - 1.0) > 1e-3)
+        jf::fail(where, "is not a unit quaternion (norm " + std::to_string(norm) + ")");
+    if (std::abs(q[0]) / norm > 1e-6 || std::abs(q[1]) / norm > 1e-6)
+        jf::fail(where, "is not a rotation about z (roll / pitch are not supported for a 2D map)");
+    return 2.0 * std::atan2(q[2], q[3]);
+}
+
+GridMessage buildMessage(GridSax& sax, const fs::path& source) {
+    const jf::Where doc{source, ""};
+    const json& root = sax.root;
+    jf::object(root, doc);
+    GridMessage msg;
+
+    if (const auto h = root.find("header"); h != root.end()) {
+        const jf::Where hw = doc / "header";
+        jf::object(*h, hw);
+        if (h->contains("seq"))
+            msg.seq = static_cast<std::uint32_t>(jf::integer(
+                h->at("seq"), hw / "seq", 0, std::numeric_limits<std::uint32_t>::max()));
+        if (h->contains("stamp")) msg.stamp = readTime(h->at("stamp"), hw / "stamp");
+        if (h->contains("frame_id")) msg.frame_id = jf::string(h->at("frame_id"), hw / "frame_id");
+    }
+
+    const jf::Where iw = doc / "info";
+    const json& info = jf::object(jf::member(root, doc, "info"), iw);
+    if (info.contains("map_load_time"))
+        msg.map_load_time = readTime(info.at("map_load_time"), iw / "map_load_time");
+    GridInfo g;
+    g.resolution = jf::number(jf::member(info, iw, "resolution"), iw / "resolution");
+    if (!(g.resolution > 0.0))
+        jf::fail(iw / "resolution", "must be a positive number, not " + info["resolution"].dump());
+    const std::int64_t w = jf::integer(jf::member(info, iw, "width"), iw / "width", 0,
+                                       std::numeric_limits<int>::max());
+    const std::int64_t h = jf::integer(jf::member(info, iw, "height"), iw / "height", 0,
+                                       std::numeric_limits<int>::max());
+    // Both are below 2^31, so the product cannot overflow 64 bits.
+    const auto cells = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
+    if (cells > kMaxIoCells)
+        jf::fail(iw, "width x height = " + std::to_string(w) + " x " + std::to_string(h) + " = " +
+                         std::to_string(cells) + " cells exceeds the limit of " +
+                         std::to_string(kMaxIoCells));
+    g.width = static_cast<int>(w);
+    g.height = static_cast<int>(h);
+    const jf::Where ow = iw / "origin";
+    const json& origin = jf::member(info, iw, "origin");
+    const jf::Where pw = ow / "position";
+    const json& position = jf::member(origin, ow, "position");
+    g.origin_x = jf::number(jf::member(position, pw, "x"), pw / "x");
+    g.origin_y = jf::number(jf::member(position, pw, "y"), pw / "y");
+    if (position.contains("z")) msg.origin_z = jf::number(position.at("z"), pw / "z");
+    if (origin.contains("orientation"))
+        msg.yaw = readYaw(origin.at("orientation"), ow / "orientation");
+
+    if (!sax.has_data) {
+        if (root.contains("data"))
+            jf::fail(doc / "data",
+                     std::string("must be an array of int8, not ") + root["data"].type_name());
+        jf::fail(doc / "data", "is missing");
+    }
+    if (sax.data.size() != cells)
+        jf::fail(doc / "data", "has " + std::to_string(sax.data.size()) +
+                                   " values but width x height = " + std::to_string(w) + " x " +
+                                   std::to_string(h) + " = " + std::to_string(cells));
+    msg.grid = OccupancyGrid(g, kUnknown);
+    msg.grid.mutableData() = std::move(sax.data);
+    msg.grid.markAllDirty();
+    return msg;
+}
+
+json timeJson(const RosTime& t) {
+    return {{"secs", t.secs}, {"nsecs", t.nsecs}};
+}
+
+}  // namespace
+
+GridMessage gridMessageFromJson(std::string_view text, const fs::path& source) {
+    GridSax sax;
+    const bool ok = json::sax_parse(text.begin(), text.end(), &sax);
+    if (!ok) {
+        if (sax.syntax_error) jf::failParse(text, source, sax.error_position, sax.syntax_message);
+        throw IoError(source, sax.error.empty() ? "invalid JSON" : sax.error);
+    }
+    return buildMessage(sax, source);
+}
+
+GridMessage readGridJson(const fs::path& file) {
+    const std::string text = readFileBytes(file);
+    return gridMessageFromJson(text, file);
+}
+
+std::string gridMessageToJson(const GridMessage& msg) {
+    const GridInfo& g = msg.grid.info();
+    const json header = {
+        {"seq", msg.seq}, {"stamp", timeJson(msg.stamp)}, {"frame_id", msg.frame_id}};
+    const json info = {{"map_load_time", timeJson(msg.map_load_time)},
+                       {"resolution", g.resolution},
+                       {"width", g.width},
+                       {"height", g.height},
+                       {"origin",
+                        {{"position", {{"x", g.origin_x}, {"y", g.origin_y}, {"z", msg.origin_z}}},
+                         {"orientation",
+                          {{"x", 0.0},
+                           {"y", 0.0},
+                           {"z", std::sin(msg.yaw / 2.0)},
+                           {"w", std::cos(msg.yaw / 2.0)}}}}}};
+    std::string out = "{\"header\":" + header.dump() + ",\"info\":" + info.dump() + ",\"data\":[";
+    const auto& data = msg.grid.data();
+    out.reserve(out.size() + data.size() * 3 + 2);
+    char buf[8];
+    for (std::size_t i = 0; i < data.size(); ++i) {
+        if (i) out += ',';
+        const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<int>(data[i]));
+        out.append(buf, r.ptr);
+    }
+    out += "]}";
+    return out;
+}
+
+void writeGridJson(const fs::path& file, const GridMessage& msg) {
+    writeFileAtomic(file, gridMessageToJson(msg) + "\n");
+}
+
+std::optional<BadCell> findInvalidOccupancy(const OccupancyGrid& grid) {
+    const auto& d = grid.data();
+    for (std::size_t i = 0; i < d.size(); ++i)
+        if (d[i] < -1 || d[i] > 100) return BadCell{i, grid.info().cellAt(i), d[i]};
+    return std::nullopt;
+}
+
+}  // namespace augmap
