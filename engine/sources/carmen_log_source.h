@@ -42,7 +42,7 @@ public:
     std::string description() const override { return m_path; }
     std::size_t skippedLines() const override { return m_skipped; }
     // The warnings of skipped lines so far ("mit-csail.clf.gz:123: FLASER: expected ...").
-    const std::vector<std::string>& warnings() const { return m_warnings; }
+    const std::vector<std::string>& warnings() const override { return m_warnings; }
     // Line number of the last line read (1-based).
     std::size_t lineNumber() const { return m_line_no; }
 
