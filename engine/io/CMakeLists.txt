@@ -6,4 +6,6 @@ target_sources(augmap_engine PRIVATE
     json_fields.h json_fields.cpp
     grid_json.h grid_json.cpp
     map_yaml.h map_yaml.cpp
-    map_picture.h map_picture.cpp)
+    map_picture.h map_picture.cpp
+    session.h session.cpp
+    edit_journal.h edit_journal.cpp)

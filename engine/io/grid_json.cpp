@@ -190,21 +190,9 @@ GridMessage buildMessage(GridSax& sax, const fs::path& source) {
     if (info.contains("map_load_time"))
         msg.map_load_time = readTime(info.at("map_load_time"), iw / "map_load_time");
     GridInfo g;
-    g.resolution = jf::number(jf::member(info, iw, "resolution"), iw / "resolution");
-    if (!(g.resolution > 0.0))
-        jf::fail(iw / "resolution", "must be a positive number, not " + info["resolution"].dump());
-    const std::int64_t w = jf::integer(jf::member(info, iw, "width"), iw / "width", 0,
-                                       std::numeric_limits<int>::max());
-    const std::int64_t h = jf::integer(jf::member(info, iw, "height"), iw / "height", 0,
-                                       std::numeric_limits<int>::max());
-    // Both are below 2^31, so the product cannot overflow 64 bits.
-    const auto cells = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
-    if (cells > kMaxIoCells)
-        jf::fail(iw, "width x height = " + std::to_string(w) + " x " + std::to_string(h) + " = " +
-                         std::to_string(cells) + " cells exceeds the limit of " +
-                         std::to_string(kMaxIoCells));
-    g.width = static_cast<int>(w);
-    g.height = static_cast<int>(h);
+    g.resolution = jf::positive(jf::member(info, iw, "resolution"), iw / "resolution");
+    jf::gridSize(info, iw, g.width, g.height);
+    const std::uint64_t cells = g.cellCount();
     const jf::Where ow = iw / "origin";
     const json& origin = jf::member(info, iw, "origin");
     const jf::Where pw = ow / "position";
@@ -223,8 +211,9 @@ GridMessage buildMessage(GridSax& sax, const fs::path& source) {
     }
     if (sax.data.size() != cells)
         jf::fail(doc / "data", "has " + std::to_string(sax.data.size()) +
-                                   " values but width x height = " + std::to_string(w) + " x " +
-                                   std::to_string(h) + " = " + std::to_string(cells));
+                                   " values but width x height = " + std::to_string(g.width) +
+                                   " x " + std::to_string(g.height) + " = " +
+                                   std::to_string(cells));
     msg.grid = OccupancyGrid(g, kUnknown);
     msg.grid.mutableData() = std::move(sax.data);
     msg.grid.markAllDirty();

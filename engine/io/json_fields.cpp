@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "io/io_error.h"
 
@@ -73,6 +74,27 @@ std::int64_t integer(const json& v, const Where& where, std::int64_t lo, std::in
         return static_cast<std::int64_t>(d);
     }
     fail(where, range() + ", not " + v.type_name());
+}
+
+double positive(const json& v, const Where& where) {
+    const double d = number(v, where);
+    if (!(d > 0.0)) fail(where, "must be a positive number, not " + v.dump());
+    return d;
+}
+
+void gridSize(const json& obj, const Where& where, int& width, int& height) {
+    const std::int64_t w =
+        integer(member(obj, where, "width"), where / "width", 0, std::numeric_limits<int>::max());
+    const std::int64_t h =
+        integer(member(obj, where, "height"), where / "height", 0, std::numeric_limits<int>::max());
+    // Both are below 2^31, so the product cannot overflow 64 bits.
+    const auto cells = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
+    if (cells > kMaxIoCells)
+        fail(where, "width x height = " + std::to_string(w) + " x " + std::to_string(h) + " = " +
+                        std::to_string(cells) + " cells exceeds the limit of " +
+                        std::to_string(kMaxIoCells));
+    width = static_cast<int>(w);
+    height = static_cast<int>(h);
 }
 
 const std::string& string(const json& v, const Where& where) {

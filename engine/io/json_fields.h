@@ -37,6 +37,11 @@ const nlohmann::json& member(const nlohmann::json& obj, const Where& where, std:
 double number(const nlohmann::json& v, const Where& where);
 // A whole number within [lo, hi] (a float with an integral value counts).
 std::int64_t integer(const nlohmann::json& v, const Where& where, std::int64_t lo, std::int64_t hi);
+// A positive finite number (e.g. a resolution).
+double positive(const nlohmann::json& v, const Where& where);
+// Members "width" and "height" of obj: whole numbers 0..INT_MAX whose product is at most
+// kMaxIoCells (checked without overflow). Sets width and height.
+void gridSize(const nlohmann::json& obj, const Where& where, int& width, int& height);
 // A string.
 const std::string& string(const nlohmann::json& v, const Where& where);
 

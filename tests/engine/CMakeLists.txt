@@ -10,3 +10,5 @@ augmap_add_test(tst_io_atomic LABEL engine SOURCES tst_io_atomic.cpp LIBS augmap
 augmap_add_test(tst_grid_json LABEL engine SOURCES tst_grid_json.cpp LIBS augmap_engine)
 augmap_add_test(tst_map_yaml LABEL engine SOURCES tst_map_yaml.cpp LIBS augmap_engine ${OpenCV_LIBS})
 target_include_directories(tst_map_yaml SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+augmap_add_test(tst_session LABEL engine SOURCES tst_session.cpp LIBS augmap_engine)
+augmap_add_test(tst_session_journal LABEL engine SOURCES tst_session_journal.cpp LIBS augmap_engine)

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/grid_json.h"
+#include "tst_io_helpers.h"
 
 using namespace augmap;
 namespace fs = std::filesystem;
@@ -24,23 +25,9 @@ std::string message(const std::string& width, const std::string& height, const s
            R"(}},"data":)" + data + "}";
 }
 
-// The IoError message for parsing text, or "" if it parses.
-std::string errorOf(const std::string& text) {
-    try {
-        gridMessageFromJson(text, "grid.json");
-    } catch (const IoError& e) {
-        return e.what();
-    }
-    return {};
-}
-
-#define QVERIFY_ERROR(text, needle)                                                     \
-    do {                                                                                \
-        const std::string err_ = errorOf(text);                                         \
-        QVERIFY2(err_.find(needle) != std::string::npos,                                \
-                 ("expected '" + std::string(needle) + "' in '" + err_ + "'").c_str()); \
-        QVERIFY2(err_.rfind("grid.json", 0) == 0, err_.c_str());                        \
-    } while (0)
+// Expects parsing `text` to fail with an IoError naming grid.json and containing `needle`.
+#define QVERIFY_ERROR(text, needle) \
+    AUGMAP_VERIFY_IO_ERROR(gridMessageFromJson(text, "grid.json"), "grid.json", needle)
 }  // namespace
 
 class TstGridJson : public QObject {

@@ -3,30 +3,19 @@
 #include <sys/stat.h>
 
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <string>
 
 #include "io/atomic_file.h"
 #include "io/io_error.h"
+#include "tst_io_helpers.h"
 
 using namespace augmap;
 namespace fs = std::filesystem;
 
-namespace {
-std::set<std::string> entries(const fs::path& dir) {
-    std::set<std::string> out;
-    for (const auto& e : fs::directory_iterator(dir)) out.insert(e.path().filename().string());
-    return out;
-}
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-void put(const fs::path& p, const std::string& s) {
-    std::ofstream(p, std::ios::binary) << s;
-}
-}  // namespace
+using augmap::test::entries;
+using augmap::test::put;
+using augmap::test::slurp;
 
 class TstIoAtomic : public QObject {
     Q_OBJECT

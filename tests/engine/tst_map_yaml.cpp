@@ -11,22 +11,19 @@
 
 #include "io/map_picture.h"
 #include "io/map_yaml.h"
+#include "tst_io_helpers.h"
 
 using namespace augmap;
 namespace fs = std::filesystem;
 
+using augmap::test::entries;
+using augmap::test::put;
+using augmap::test::slurp;
+
 namespace {
-void put(const fs::path& p, const std::string& s) {
-    std::ofstream(p, std::ios::binary) << s;
-}
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-std::set<std::string> entries(const fs::path& dir) {
-    std::set<std::string> out;
-    for (const auto& e : fs::directory_iterator(dir)) out.insert(e.path().filename().string());
-    return out;
+// The IoError message of loading yaml, or "" if it loads.
+std::string loadError(const fs::path& yaml) {
+    return augmap::test::ioErrorOf([&] { loadMap(yaml); });
 }
 // A binary PGM written by hand; `top_first` lists the rows from the top of the image.
 void writePgm(const fs::path& p, int w, int h, const std::vector<int>& top_first) {
@@ -53,20 +50,9 @@ std::string dump(const std::vector<MapIssue>& issues) {
     for (const MapIssue& i : issues) s += i.text() + "\n";
     return s;
 }
-std::string loadError(const fs::path& yaml) {
-    try {
-        loadMap(yaml);
-    } catch (const IoError& e) {
-        return e.what();
-    }
-    return {};
-}
 #define QVERIFY_ISSUE(issues, needle, sev)  \
     QVERIFY2(hasIssue(issues, needle, sev), \
              (std::string(needle) + " not in:\n" + dump(issues)).c_str())
-#define QVERIFY_CONTAINS(text, needle)                            \
-    QVERIFY2(std::string(text).find(needle) != std::string::npos, \
-             (std::string(text) + " lacks " + needle).c_str())
 
 // A grid with every interesting value, asymmetric so that a row flip shows.
 OccupancyGrid sampleGrid() {
@@ -95,13 +81,13 @@ private slots:
         QVERIFY(fs::exists(dir() / "tri.pgm"));
         QVERIFY(slurp(dir() / "tri.pgm").rfind("P5", 0) == 0);
         const std::string y = slurp(yaml);
-        QVERIFY_CONTAINS(y, "image: tri.pgm\n");
-        QVERIFY_CONTAINS(y, "mode: trinary\n");
-        QVERIFY_CONTAINS(y, "resolution: 0.1\n");
-        QVERIFY_CONTAINS(y, "origin: [-1.5, 2, 0]\n");
-        QVERIFY_CONTAINS(y, "negate: 0\n");
-        QVERIFY_CONTAINS(y, "occupied_thresh: 0.65\n");
-        QVERIFY_CONTAINS(y, "free_thresh: 0.196\n");
+        AUGMAP_VERIFY_CONTAINS(y, "image: tri.pgm\n");
+        AUGMAP_VERIFY_CONTAINS(y, "mode: trinary\n");
+        AUGMAP_VERIFY_CONTAINS(y, "resolution: 0.1\n");
+        AUGMAP_VERIFY_CONTAINS(y, "origin: [-1.5, 2, 0]\n");
+        AUGMAP_VERIFY_CONTAINS(y, "negate: 0\n");
+        AUGMAP_VERIFY_CONTAINS(y, "occupied_thresh: 0.65\n");
+        AUGMAP_VERIFY_CONTAINS(y, "free_thresh: 0.196\n");
         const cv::Mat img = cv::imread((dir() / "tri.pgm").string(), cv::IMREAD_UNCHANGED);
         QCOMPARE(img.channels(), 1);
         QCOMPARE(img.cols, 5);
@@ -135,7 +121,7 @@ private slots:
         o.negate = true;
         const fs::path yaml = dir() / "neg.yaml";
         saveMap(sampleGrid(), yaml, o);
-        QVERIFY_CONTAINS(slurp(yaml), "negate: 1\n");
+        AUGMAP_VERIFY_CONTAINS(slurp(yaml), "negate: 1\n");
         const cv::Mat img = cv::imread((dir() / "neg.pgm").string(), cv::IMREAD_UNCHANGED);
         QCOMPARE(int(img.at<std::uint8_t>(2, 0)), 1);    // free 254 inverted
         QCOMPARE(int(img.at<std::uint8_t>(2, 1)), 255);  // occupied 0 inverted
@@ -265,15 +251,15 @@ private slots:
         // Origin with 2 values: an error on its line.
         put(dir() / "origin2.yaml", yamlText("small.pgm", "trinary", "", "[1.0, 2.0]"));
         const std::string err = loadError(dir() / "origin2.yaml");
-        QVERIFY_CONTAINS(err, "origin2.yaml:3: origin must have 3 values [x, y, yaw], not 2");
+        AUGMAP_VERIFY_CONTAINS(err, "origin2.yaml:3: origin must have 3 values [x, y, yaw], not 2");
         QVERIFY_ISSUE(lintMap(dir() / "origin2.yaml"), "origin must have 3 values", kError);
         // Thresholds swapped: a warning in trinary, an error in scale.
         put(dir() / "swap.yaml", yamlText("small.pgm", "trinary", "", "[0,0,0]", "0.7", "0.3"));
         QVERIFY_ISSUE(loadMap(dir() / "swap.yaml").issues,
                       "free_thresh 0.7 is not below occupied_thresh 0.3", kWarn);
         put(dir() / "swap_scale.yaml", yamlText("small.pgm", "scale", "", "[0,0,0]", "0.7", "0.3"));
-        QVERIFY_CONTAINS(loadError(dir() / "swap_scale.yaml"),
-                         "swap_scale.yaml:6: free_thresh 0.7 is not below");
+        AUGMAP_VERIFY_CONTAINS(loadError(dir() / "swap_scale.yaml"),
+                               "swap_scale.yaml:6: free_thresh 0.7 is not below");
         // Outside [0, 1].
         put(dir() / "range.yaml", yamlText("small.pgm", "trinary", "", "[0,0,0]", "0.1", "1.5"));
         QVERIFY_ISSUE(loadMap(dir() / "range.yaml").issues, "occupied_thresh 1.5 is outside [0, 1]",
@@ -293,8 +279,8 @@ private slots:
         QVERIFY_ISSUE(nav2.issues, "2 pixels of the unknown grey 205 load as free", kWarn);
         // Image missing; image outside the folder.
         put(dir() / "missing.yaml", yamlText("nothere.pgm"));
-        QVERIFY_CONTAINS(loadError(dir() / "missing.yaml"),
-                         "nothere.pgm: image file does not exist");
+        AUGMAP_VERIFY_CONTAINS(loadError(dir() / "missing.yaml"),
+                               "nothere.pgm: image file does not exist");
         put(dir() / "outside.yaml", yamlText("../elsewhere/map.pgm"));
         const auto out = lintMap(dir() / "outside.yaml");
         QVERIFY_ISSUE(out, "image path '../elsewhere/map.pgm' leaves the YAML's folder", kWarn);
@@ -310,51 +296,52 @@ private slots:
         QVERIFY_ISSUE(f, "mode must be trinary, scale or raw", kError);
         QVERIFY_ISSUE(f, "negate must be 0 or 1", kError);
         QVERIFY_ISSUE(f, "free_thresh is missing", kError);
-        QVERIFY_CONTAINS(loadError(dir() / "fields.yaml"),
-                         "fields.yaml:2: resolution must be a number");
+        AUGMAP_VERIFY_CONTAINS(loadError(dir() / "fields.yaml"),
+                               "fields.yaml:2: resolution must be a number");
         put(dir() / "res0.yaml", yamlText("small.pgm") + "resolution: 0\n");
-        QVERIFY_CONTAINS(loadError(dir() / "res0.yaml"),
-                         "res0.yaml:8: resolution appears twice (first on line 2)");
+        AUGMAP_VERIFY_CONTAINS(loadError(dir() / "res0.yaml"),
+                               "res0.yaml:8: resolution appears twice (first on line 2)");
         // A clean map has no issues.
         put(dir() / "clean.yaml", yamlText("small.pgm"));
         QVERIFY(lintMap(dir() / "clean.yaml").empty());
     }
     void badInput() {
         // Unreadable / malformed YAML.
-        QVERIFY_CONTAINS(loadError(dir() / "absent.yaml"),
-                         "absent.yaml: cannot open: No such file");
+        AUGMAP_VERIFY_CONTAINS(loadError(dir() / "absent.yaml"),
+                               "absent.yaml: cannot open: No such file");
         put(dir() / "broken.yaml", "image: a.pgm\nresolution: [0.05\norigin: [0, 0, 0]\n");
         const std::string broken = loadError(dir() / "broken.yaml");
-        QVERIFY_CONTAINS(broken, "broken.yaml:");
-        QVERIFY_CONTAINS(broken, "invalid YAML");
+        AUGMAP_VERIFY_CONTAINS(broken, "broken.yaml:");
+        AUGMAP_VERIFY_CONTAINS(broken, "invalid YAML");
         put(dir() / "list.yaml", "- 1\n- 2\n");
-        QVERIFY_CONTAINS(loadError(dir() / "list.yaml"), "is not a map_server YAML");
+        AUGMAP_VERIFY_CONTAINS(loadError(dir() / "list.yaml"), "is not a map_server YAML");
         put(dir() / "empty.yaml", "");
-        QVERIFY_CONTAINS(loadError(dir() / "empty.yaml"), "is not a map_server YAML");
+        AUGMAP_VERIFY_CONTAINS(loadError(dir() / "empty.yaml"), "is not a map_server YAML");
         // Truncated and corrupt images.
         writePgm(dir() / "trunc.pgm", 100, 100, std::vector<int>(5000, 254));
         put(dir() / "trunc.yaml", yamlText("trunc.pgm"));
-        QVERIFY_CONTAINS(loadError(dir() / "trunc.yaml"), "trunc.pgm: cannot decode the image");
+        AUGMAP_VERIFY_CONTAINS(loadError(dir() / "trunc.yaml"),
+                               "trunc.pgm: cannot decode the image");
         MapSaveOptions scale;
         scale.mode = MapMode::Scale;
         saveMap(sampleGrid(), dir() / "good.yaml", scale);
         const std::string png = slurp(dir() / "good.png");
         put(dir() / "cut.png", png.substr(0, png.size() / 2));
         put(dir() / "cut.yaml", yamlText("cut.png"));
-        QVERIFY_CONTAINS(loadError(dir() / "cut.yaml"), "cut.png: cannot decode the image");
+        AUGMAP_VERIFY_CONTAINS(loadError(dir() / "cut.yaml"), "cut.png: cannot decode the image");
         put(dir() / "junk.png", "this is not an image at all");
         put(dir() / "junk.yaml", yamlText("junk.png"));
-        QVERIFY_CONTAINS(loadError(dir() / "junk.yaml"), "junk.png: cannot decode the image");
+        AUGMAP_VERIFY_CONTAINS(loadError(dir() / "junk.yaml"), "junk.png: cannot decode the image");
         // Oversized: refused from the header, before decoding.
         put(dir() / "huge.pgm", "P5\n20000 10000\n255\n");
         put(dir() / "huge.yaml", yamlText("huge.pgm"));
-        QVERIFY_CONTAINS(loadError(dir() / "huge.yaml"),
-                         "huge.pgm: image is 20000 x 10000 pixels, more than the limit");
+        AUGMAP_VERIFY_CONTAINS(loadError(dir() / "huge.yaml"),
+                               "huge.pgm: image is 20000 x 10000 pixels, more than the limit");
         std::string ihdr = png.substr(0, 33);
         for (int i = 16; i < 24; ++i) ihdr[static_cast<std::size_t>(i)] = static_cast<char>(0x7f);
         put(dir() / "huge.png", ihdr);
         put(dir() / "hugepng.yaml", yamlText("huge.png"));
-        QVERIFY_CONTAINS(loadError(dir() / "hugepng.yaml"), "more than the limit");
+        AUGMAP_VERIFY_CONTAINS(loadError(dir() / "hugepng.yaml"), "more than the limit");
     }
     void lintOnSaveAndFailedSaves() {
         const OccupancyGrid g = sampleGrid();
@@ -394,7 +381,7 @@ private slots:
             saveMap(g, dir() / "fail.yaml", o);
             QFAIL("no IoError");
         } catch (const IoError& e) {
-            QVERIFY_CONTAINS(e.what(), "fail.yaml: free_thresh 0.7");
+            AUGMAP_VERIFY_CONTAINS(e.what(), "fail.yaml: free_thresh 0.7");
         }
         put(dir() / "afile", "x");
         QVERIFY_THROWS_EXCEPTION(IoError, saveMap(g, dir() / "afile" / "m.yaml"));
@@ -416,7 +403,7 @@ private slots:
         o = {};
         o.image = "img/sub.pgm";
         saveMap(g, dir() / "sub.yaml", o);
-        QVERIFY_CONTAINS(slurp(dir() / "sub.yaml"), "image: img/sub.pgm\n");
+        AUGMAP_VERIFY_CONTAINS(slurp(dir() / "sub.yaml"), "image: img/sub.pgm\n");
         QVERIFY(loadMap(dir() / "sub.yaml").issues.empty());
     }
     void picture() {
