@@ -46,7 +46,7 @@ std::vector<std::size_t> systematicResample(std::span<const double> weights, dou
     double cum = weights[0];
     std::size_t i = 0;
     for (std::size_t k = 0; k < n; ++k) {
-        while (target > cum && i + 1 < n) cum += weights[++i];
+        while (target >= cum && i + 1 < n) cum += weights[++i];
         out.push_back(i);
         target += step;
     }

@@ -340,6 +340,14 @@ std::size_t RbpfMapper::distinctTiles() const {
 }
 
 OccupancyGrid RbpfMapper::map() const {
+    return render(m_particles.empty() ? nullptr : &m_particles[m_best].map);
+}
+
+OccupancyGrid RbpfMapper::particleMap(std::size_t i) const {
+    return render(&m_particles.at(i).map);
+}
+
+OccupancyGrid RbpfMapper::render(const SharedTileMap* mp) const {
     constexpr int T = kMapTileSize;
     TileRect r = m_observed;
     if (r.empty()) {
@@ -350,8 +358,8 @@ OccupancyGrid RbpfMapper::map() const {
     const double res = m_params.delta;
     const GridInfo info{res, r.x0 * T * res, r.y0 * T * res, (r.x1 - r.x0) * T, (r.y1 - r.y0) * T};
     OccupancyGrid g(info, kUnknown);
-    if (m_particles.empty()) return g;
-    const SharedTileMap& m = m_particles[m_best].map;
+    if (!mp) return g;
+    const SharedTileMap& m = *mp;
     auto& d = g.mutableData();
     for (int ty = r.y0; ty < r.y1; ++ty) {
         for (int tx = r.x0; tx < r.x1; ++tx) {

@@ -63,6 +63,10 @@ public:
     const std::vector<double>& weights() const { return m_weights; }
     // Index of the best particle (highest weight).
     std::size_t bestParticle() const { return m_best; }
+    // The map of particle i rendered like map() (diagnostics, tests).
+    OccupancyGrid particleMap(std::size_t i) const;
+    // Allocated tiles of particle i's map.
+    std::size_t particleTiles(std::size_t i) const { return m_particles.at(i).map.tileCount(); }
     // Distinct map tiles over all particles (shared tiles counted once) and their bytes.
     std::size_t distinctTiles() const;
     std::size_t mapBytes() const { return distinctTiles() * sizeof(MapTile); }
@@ -78,6 +82,7 @@ private:
         std::shared_ptr<const TrajectoryNode> node;
     };
 
+    OccupancyGrid render(const SharedTileMap* m) const;
     void initialize(const LaserScan& scan, const PreparedScan& ps);
     void improvePose(Particle& p, const PreparedScan& ps, RbpfRng& rng) const;
     void growMaps(const TileRect& r);

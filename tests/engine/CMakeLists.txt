@@ -12,3 +12,4 @@ augmap_add_test(tst_map_yaml LABEL engine SOURCES tst_map_yaml.cpp LIBS augmap_e
 target_include_directories(tst_map_yaml SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 augmap_add_test(tst_session LABEL engine SOURCES tst_session.cpp LIBS augmap_engine)
 augmap_add_test(tst_session_journal LABEL engine SOURCES tst_session_journal.cpp LIBS augmap_engine)
+augmap_add_test(tst_rbpf_mapper LABEL engine SOURCES tst_rbpf_mapper.cpp LIBS augmap_engine)
