@@ -272,8 +272,8 @@ YamlFields readYamlFields(const fs::path& yaml, Issues& issues) {
     return f;
 }
 
-// The occupancy value nav2 gives a pixel whose channel sum is `sum` over `n` channels of
-// maximum `maxval` (alpha handled by the caller in scale mode).
+// The occupancy value nav2 gives a pixel of brightness `shade` (0 black .. 1 white); the scale
+// mode's "not fully opaque -> unknown" rule is applied by the caller.
 std::int8_t classify(const YamlFields& f, double shade) {
     const double occ = f.negate ? shade : 1.0 - shade;
     switch (f.mode) {
@@ -364,7 +364,12 @@ LoadedMap loadInto(const fs::path& yaml, std::vector<MapIssue>& out) {
     issues.throwIfError();
 
     fs::path image = f.image;
-    if (leavesFolder(image))
+    if (image.is_absolute())
+        issues.warn(yaml,
+                    "image path '" + f.image +
+                        "' is absolute (it leaves the YAML's folder; the map breaks when moved)",
+                    f.image_line);
+    else if (leavesFolder(image))
         issues.warn(yaml, "image path '" + f.image + "' leaves the YAML's folder", f.image_line);
     if (image.is_relative()) image = yaml.parent_path() / image;
 
