@@ -220,6 +220,82 @@ GridMessage buildMessage(GridSax& sax, const fs::path& source) {
     return msg;
 }
 
+bool isJsonSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
+
+// The byte range [first, second) of the value of the top-level key "data" if it is an array
+// without nested arrays, objects or strings; nullopt otherwise (or if the text looks malformed).
+// Only a shortcut: nlohmann's parser still checks the rest of the document.
+std::optional<std::pair<std::size_t, std::size_t>> findTopLevelData(std::string_view t) {
+    std::vector<char> nesting;
+    char prev = 0;  // the last significant character outside strings
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const char c = t[i];
+        if (c == '"') {
+            std::size_t j = i + 1;
+            while (j < t.size() && t[j] != '"') j += t[j] == '\\' ? 2 : 1;
+            if (j >= t.size()) return std::nullopt;
+            const bool is_key =
+                nesting.size() == 1 && nesting.back() == '{' && (prev == '{' || prev == ',');
+            if (is_key && t.substr(i + 1, j - i - 1) == "data") {
+                std::size_t k = j + 1;
+                while (k < t.size() && isJsonSpace(t[k])) ++k;
+                if (k >= t.size() || t[k] != ':') return std::nullopt;
+                ++k;
+                while (k < t.size() && isJsonSpace(t[k])) ++k;
+                if (k >= t.size() || t[k] != '[') return std::nullopt;
+                const std::size_t end = t.find_first_of("[]{}\"", k + 1);
+                if (end == std::string_view::npos || t[end] != ']') return std::nullopt;
+                return std::pair{k, end + 1};
+            }
+            prev = '"';
+            i = j;
+            continue;
+        }
+        if (isJsonSpace(c)) continue;
+        if (c == '{' || c == '[') {
+            nesting.push_back(c);
+        } else if (c == '}' || c == ']') {
+            if (nesting.empty()) return std::nullopt;
+            nesting.pop_back();
+        }
+        prev = c;
+    }
+    return std::nullopt;
+}
+
+// Parses "[i, j, ...]" of plain JSON integers -128..127 into out; false at the first element
+// that is anything else (the full parser then reports it), or beyond kMaxIoCells elements.
+bool parseIntArray(std::string_view a, std::vector<std::int8_t>& out) {
+    const char* p = a.data() + 1;                     // after '['
+    const char* const end = a.data() + a.size() - 1;  // at ']'
+    const auto skip = [&] {
+        while (p < end && isJsonSpace(*p)) ++p;
+    };
+    skip();
+    if (p == end) return true;
+    out.reserve(a.size() / 2);
+    for (;;) {
+        const char* digits = *p == '-' ? p + 1 : p;
+        if (digits < end && *digits == '0' && digits + 1 < end && digits[1] >= '0' &&
+            digits[1] <= '9')
+            return false;  // JSON forbids leading zeros
+        int v = 0;
+        const auto [next, ec] = std::from_chars(p, end, v);
+        if (ec != std::errc() || v < -128 || v > 127) return false;
+        if (out.size() >= kMaxIoCells) return false;
+        out.push_back(static_cast<std::int8_t>(v));
+        p = next;
+        skip();
+        if (p == end) return true;
+        if (*p != ',') return false;
+        ++p;
+        skip();
+        if (p == end) return false;  // trailing comma
+    }
+}
+
 json timeJson(const RosTime& t) {
     return {{"secs", t.secs}, {"nsecs", t.nsecs}};
 }
@@ -228,8 +304,22 @@ json timeJson(const RosTime& t) {
 
 GridMessage gridMessageFromJson(std::string_view text, const fs::path& source) {
     GridSax sax;
-    const bool ok = json::sax_parse(text.begin(), text.end(), &sax);
-    if (!ok) {
+    // Fast path for the common case; any surprise falls back to the full parse, which finds
+    // and reports the problem exactly.
+    if (const auto range = findTopLevelData(text)) {
+        std::vector<std::int8_t> data;
+        if (parseIntArray(text.substr(range->first, range->second - range->first), data)) {
+            std::string rest(text.substr(0, range->first));
+            rest += "[]";
+            rest += text.substr(range->second);
+            if (json::sax_parse(rest.begin(), rest.end(), &sax) && sax.data.empty()) {
+                sax.data = std::move(data);
+                return buildMessage(sax, source);
+            }
+            sax = GridSax{};
+        }
+    }
+    if (!json::sax_parse(text.begin(), text.end(), &sax)) {
         if (sax.syntax_error) jf::failParse(text, source, sax.error_position, sax.syntax_message);
         throw IoError(source, sax.error.empty() ? "invalid JSON" : sax.error);
     }

@@ -162,6 +162,29 @@ private slots:
         QCOMPARE(gridMessageFromJson(message("2", "1", "[0,100.0]")).grid.at(1, 0),
                  std::int8_t(100));
     }
+    void unusualButValidLayouts() {
+        // Data first, white space everywhere, an escaped key, floats and exponents.
+        const std::string info =
+            R"("info" : {"resolution":0.5,"width":3,"height":1,"origin":{"position":{"x":0,"y":0}}})";
+        const auto values = [](const std::string& text) {
+            const GridMessage m = gridMessageFromJson(text);
+            return std::vector<int>(m.grid.data().begin(), m.grid.data().end());
+        };
+        const std::vector<int> expect{-1, 0, 100};
+        QCOMPARE(values("{\"data\" :\n[ -1 ,\t0,100 ] , " + info + "}"), expect);
+        QCOMPARE(values("{" + info + ", \"d\\u0061ta\": [-1,0,100]}"), expect);
+        QCOMPARE(values("{" + info + ", \"data\": [-1.0,-0,1e2]}"), expect);
+        QCOMPARE(
+            values("{\"header\":{\"frame_id\":\"x\\\"data\"}," + info + ",\"data\":[-1,0,100]}"),
+            expect);
+        // Not JSON: leading zeros, a trailing comma, a plus sign.
+        QVERIFY_ERROR("{" + info + ", \"data\": [-1,00,100]}", "invalid JSON");
+        QVERIFY_ERROR("{" + info + ", \"data\": [-1,0,100,]}", "invalid JSON");
+        QVERIFY_ERROR("{" + info + ", \"data\": [-1,+0,100]}", "invalid JSON");
+        QVERIFY_ERROR("{" + info + ", \"data\": [-1,0,100]} trailing", "invalid JSON");
+        QVERIFY_ERROR("{" + info + ", \"data\": [-1,0,100], \"data\": [1,2,3]}",
+                      "data appears twice");
+    }
     void occupancyValidation() {
         OccupancyGrid g(GridInfo{0.05, 0, 0, 4, 3}, 0);
         QVERIFY(!findInvalidOccupancy(g));
