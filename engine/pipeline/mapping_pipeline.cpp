@@ -7,7 +7,8 @@ namespace augmap {
 MappingPipeline::MappingPipeline(std::unique_ptr<SensorSource> source,
                                  std::unique_ptr<Mapper> mapper, PipelineConfig cfg)
     : m_source(std::move(source)), m_mapper(std::move(mapper)), m_cfg(cfg) {
-    if (!m_source || !m_mapper) throw std::invalid_argument("MappingPipeline: null source or mapper");
+    if (!m_source || !m_mapper)
+        throw std::invalid_argument("MappingPipeline: null source or mapper");
 }
 
 std::optional<MapUpdate> MappingPipeline::step() {

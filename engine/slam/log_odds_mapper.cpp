@@ -2,29 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 namespace augmap {
-
-void traceRay(CellIndex a, CellIndex b, std::vector<CellIndex>& out) {
-    out.clear();
-    int x = a.x, y = a.y;
-    const int dx = std::abs(b.x - a.x), dy = -std::abs(b.y - a.y);
-    const int sx = a.x < b.x ? 1 : -1, sy = a.y < b.y ? 1 : -1;
-    int err = dx + dy;
-    while (!(x == b.x && y == b.y)) {
-        out.push_back({x, y});
-        const int e2 = 2 * err;
-        if (e2 >= dy) {
-            err += dy;
-            x += sx;
-        }
-        if (e2 <= dx) {
-            err += dx;
-            y += sy;
-        }
-    }
-}
 
 LogOddsMapper::LogOddsMapper(LogOddsMapperConfig cfg) : m_cfg(cfg) {
     const int n = static_cast<int>(std::ceil(cfg.initial_size / cfg.resolution));
@@ -40,10 +19,14 @@ void LogOddsMapper::ensureContains(double min_x, double min_y, double max_x, dou
         return;
     // Grow in whole cells so that old cells keep their exact world position.
     int add_l = 0, add_b = 0, add_r = 0, add_t = 0;
-    if (min_x < m_info.origin_x) add_l = static_cast<int>(std::ceil((m_info.origin_x - min_x + m) / r));
-    if (min_y < m_info.origin_y) add_b = static_cast<int>(std::ceil((m_info.origin_y - min_y + m) / r));
-    if (max_x >= m_info.maxX()) add_r = static_cast<int>(std::ceil((max_x - m_info.maxX() + m) / r));
-    if (max_y >= m_info.maxY()) add_t = static_cast<int>(std::ceil((max_y - m_info.maxY() + m) / r));
+    if (min_x < m_info.origin_x)
+        add_l = static_cast<int>(std::ceil((m_info.origin_x - min_x + m) / r));
+    if (min_y < m_info.origin_y)
+        add_b = static_cast<int>(std::ceil((m_info.origin_y - min_y + m) / r));
+    if (max_x >= m_info.maxX())
+        add_r = static_cast<int>(std::ceil((max_x - m_info.maxX() + m) / r));
+    if (max_y >= m_info.maxY())
+        add_t = static_cast<int>(std::ceil((max_y - m_info.maxY() + m) / r));
     GridInfo ni = m_info;
     ni.origin_x -= add_l * r;
     ni.origin_y -= add_b * r;
@@ -52,8 +35,10 @@ void LogOddsMapper::ensureContains(double min_x, double min_y, double max_x, dou
     std::vector<float> lo(ni.cellCount(), 0.0f);
     std::vector<std::uint8_t> seen(ni.cellCount(), 0);
     for (int y = 0; y < m_info.height; ++y) {
-        std::copy_n(&m_logodds[m_info.index({0, y})], m_info.width, &lo[ni.index({add_l, y + add_b})]);
-        std::copy_n(&m_seen[m_info.index({0, y})], m_info.width, &seen[ni.index({add_l, y + add_b})]);
+        std::copy_n(&m_logodds[m_info.index({0, y})], m_info.width,
+                    &lo[ni.index({add_l, y + add_b})]);
+        std::copy_n(&m_seen[m_info.index({0, y})], m_info.width,
+                    &seen[ni.index({add_l, y + add_b})]);
     }
     m_info = ni;
     m_logodds.swap(lo);
@@ -80,7 +65,8 @@ bool LogOddsMapper::addScan(const LaserScan& scan) {
         if (!std::isfinite(r) || r <= scan.range_min) continue;
         const bool is_hit = scan.isHit(i) && r <= urange;
         const double len = std::min<double>(r, urange);
-        const double a = laser.theta + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+        const double a =
+            laser.theta + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
         const double ex = laser.x + len * std::cos(a), ey = laser.y + len * std::sin(a);
         ends.emplace_back(ex, ey);
         hit.push_back(is_hit);
@@ -128,8 +114,7 @@ void LogOddsMapper::mapOver(const OccupancyGrid& m, std::span<const std::size_t>
     const GridInfo& mi = m.info();
     for (std::size_t idx : edited) {
         const CellIndex mc = mi.cellAt(idx);
-        const CellIndex c =
-            m_info.worldToCell(mi.cellCenterX(mc.x), mi.cellCenterY(mc.y));
+        const CellIndex c = m_info.worldToCell(mi.cellCenterX(mc.x), mi.cellCenterY(mc.y));
         if (!m_info.contains(c)) continue;
         const std::int8_t v = m.data()[idx];
         const std::size_t i = m_info.index(c);

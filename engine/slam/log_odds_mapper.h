@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "grid/line_raster.h"
 #include "slam/mapper.h"
 
 namespace augmap {
@@ -13,7 +14,7 @@ struct LogOddsMapperConfig {
     double l_occ = 0.85;         // log-odds increment at a hit
     double l_free = -0.4;        // log-odds increment along a ray
     double l_min = -4.0, l_max = 4.0;
-    double grow_margin = 2.0;    // metres kept between the robot's view and the map edge
+    double grow_margin = 2.0;  // metres kept between the robot's view and the map edge
 };
 
 // The first mapper: integrates each scan by ray casting at the odometry pose (no correction).
@@ -46,8 +47,5 @@ private:
     std::vector<TimedPose> m_trajectory;
     int m_updates = 0;
 };
-
-// Cells on the segment from a to b (Bresenham), excluding b. Shared by the mappers.
-void traceRay(CellIndex a, CellIndex b, std::vector<CellIndex>& out);
 
 }  // namespace augmap
