@@ -31,7 +31,9 @@ add_subdirectory(engine)
 if(AUGMAP_BUILD_APP)
     find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Qml Quick QuickControls2)
     qt_standard_project_setup()
-    add_subdirectory(app)
+endif()
+add_subdirectory(app)  # augmap-cli always; the Qt parts only with AUGMAP_BUILD_APP
+if(AUGMAP_BUILD_APP)
     add_subdirectory(qml)
 endif()
 

@@ -15,22 +15,54 @@ private slots:
                 // Expected values written row by row from DESIGN.md's table.
                 int m = 0, h = 0;
                 if (g == -1) {
-                    if (u == 0) { m = -1; h = 0; }
-                    if (u == 100) { m = 100; h = 100; }
-                    if (u == -100) { m = -1; h = 0; }
+                    if (u == 0) {
+                        m = -1;
+                        h = 0;
+                    }
+                    if (u == 100) {
+                        m = 100;
+                        h = 100;
+                    }
+                    if (u == -100) {
+                        m = -1;
+                        h = 0;
+                    }
                 } else if (g < 60) {
-                    if (u == 0) { m = 0; h = 0; }
-                    if (u == 100) { m = 100; h = 100; }
-                    if (u == -100) { m = 0; h = -100; }
+                    if (u == 0) {
+                        m = 0;
+                        h = 0;
+                    }
+                    if (u == 100) {
+                        m = 100;
+                        h = 100;
+                    }
+                    if (u == -100) {
+                        m = 0;
+                        h = -100;
+                    }
                 } else {
-                    if (u == 0) { m = 100; h = 100; }
-                    if (u == 100) { m = 100; h = 100; }
-                    if (u == -100) { m = 0; h = -100; }
+                    if (u == 0) {
+                        m = 100;
+                        h = 100;
+                    }
+                    if (u == 100) {
+                        m = 100;
+                        h = 100;
+                    }
+                    if (u == -100) {
+                        m = 0;
+                        h = -100;
+                    }
                 }
                 const MergedCell c = mergeCell(g, u);
                 QVERIFY2(c.m == m && c.h == h,
                          qPrintable(QStringLiteral("g=%1 u=%2: got m=%3 h=%4, want m=%5 h=%6")
-                                        .arg(g).arg(u).arg(c.m).arg(c.h).arg(m).arg(h)));
+                                        .arg(g)
+                                        .arg(u)
+                                        .arg(c.m)
+                                        .arg(c.h)
+                                        .arg(m)
+                                        .arg(h)));
                 ++checked;
             }
         }

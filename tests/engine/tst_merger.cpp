@@ -9,7 +9,8 @@ namespace {
 OccupancyGrid makeRobotMap(const GridInfo& info) {
     OccupancyGrid g(info, kUnknown);
     for (int y = 0; y < info.height; ++y)
-        for (int x = 0; x < info.width; ++x) g.set(x, y, static_cast<std::int8_t>((x * 7 + y * 3) % 102 - 1));
+        for (int x = 0; x < info.width; ++x)
+            g.set(x, y, static_cast<std::int8_t>((x * 7 + y * 3) % 102 - 1));
     return g;
 }
 }  // namespace
@@ -106,7 +107,8 @@ private slots:
     void incrementalChanges() {
         const GridInfo info{0.05, 0.0, 0.0, 20, 20};
         Merger merger;
-        const EditChange add[] = {{info.toWorldCell({1, 1}), 100}, {info.toWorldCell({2, 2}), -100}};
+        const EditChange add[] = {{info.toWorldCell({1, 1}), 100},
+                                  {info.toWorldCell({2, 2}), -100}};
         merger.applyChanges(add, 0.05);
         QVERIFY(merger.hasEdits());
         QCOMPARE(merger.edits()->size(), std::size_t(2));

@@ -22,6 +22,6 @@ inline std::string sourcePath(const std::string& relative) {
 }  // namespace augmap::test
 
 // Skips the current Qt test when the shared file is absent; defines `var` as its path.
-#define AUGMAP_REQUIRE_SHARED(var, relative)                                       \
-    const std::string var = ::augmap::test::sharedData(relative);                  \
+#define AUGMAP_REQUIRE_SHARED(var, relative)                      \
+    const std::string var = ::augmap::test::sharedData(relative); \
     if (var.empty()) QSKIP("../shared/data/" relative " not present; skipping")

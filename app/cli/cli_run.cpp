@@ -1,0 +1,241 @@
+#include "cli_run.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_args.h"
+#include "core/process_stats.h"
+#include "io/atomic_file.h"
+#include "io/map_yaml.h"
+#include "pipeline/mapping_pipeline.h"
+#include "pipeline/source_spec.h"
+#include "slam/gmapping_params.h"
+
+namespace augmap::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string executableDir() {
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? std::string(".") : exe.parent_path().string();
+}
+
+// A one-line progress bar on stderr; redrawn in place on a terminal, every 10 % otherwise.
+class Progress {
+public:
+    explicit Progress(bool enabled) : m_enabled(enabled), m_tty(isatty(STDERR_FILENO) != 0) {}
+    void update(double fraction, std::size_t scans, double stamp) {
+        if (!m_enabled) return;
+        const int pct = static_cast<int>(std::floor(std::clamp(fraction, 0.0, 1.0) * 100.0));
+        if (m_tty) {
+            if (pct == m_last && scans % 50 != 0) return;
+            const int filled = pct * 30 / 100;
+            std::fprintf(stderr, "\r[%-30s] %3d %%  %zu scans  t=%.1f s",
+                         std::string(filled, '#').c_str(), pct, scans, stamp);
+            std::fflush(stderr);
+        } else if (pct / 10 != m_last / 10) {
+            std::fprintf(stderr, "progress %3d %%  %zu scans  t=%.1f s\n", pct, scans, stamp);
+        }
+        m_last = pct;
+    }
+    void done() {
+        if (m_enabled && m_tty) std::fputc('\n', stderr);
+    }
+
+private:
+    bool m_enabled, m_tty;
+    int m_last = -1;
+};
+
+struct CellCounts {
+    std::size_t occupied = 0, free = 0, unknown = 0;
+};
+
+CellCounts countCells(const OccupancyGrid& g) {
+    CellCounts c;
+    for (std::int8_t v : g.data()) {
+        if (v < 0)
+            ++c.unknown;
+        else if (v >= kOccupiedThreshold)
+            ++c.occupied;
+        else
+            ++c.free;
+    }
+    return c;
+}
+
+std::string trajectoryText(const std::vector<TimedPose>& traj) {
+    std::ostringstream out;
+    out.precision(17);
+    for (const TimedPose& p : traj) {
+        char line[160];
+        std::snprintf(line, sizeof line, "%.6f %.6f %.6f %.6f\n", p.stamp, p.pose.x, p.pose.y,
+                      p.pose.theta);
+        out << line;
+    }
+    return out.str();
+}
+
+}  // namespace
+
+int runParams() {
+    for (const GMappingParamInfo& p : listGMappingParams())
+        std::printf("%-20s %-10g %s\n", p.name.c_str(), p.value, p.description.c_str());
+    return 0;
+}
+
+int runRun(int argc, char** argv) {
+    const Args args(argc, argv, 2,
+                    {"scenario", "log", "out", "particles", "seed", "threads", "mapper", "param"},
+                    {"quiet"});
+    SourceSpec spec;
+    if (args.has("scenario") == args.has("log"))
+        throw UsageError("give exactly one of --scenario or --log");
+    if (auto s = args.value("scenario")) {
+        spec.kind = SourceSpec::Kind::Scenario;
+        spec.location = *s;
+    } else {
+        spec.kind = SourceSpec::Kind::CarmenLog;
+        spec.location = args.required("log");
+    }
+    spec.particles = static_cast<int>(args.integer("particles", 30, 1, 10000));
+    spec.seed = static_cast<std::uint64_t>(
+        args.integer("seed", 1, 0, std::numeric_limits<long long>::max()));
+    spec.threads = static_cast<int>(args.integer("threads", 0, 0, 256));
+    const std::string mapper = args.value("mapper").value_or("rbpf");
+    if (mapper == "rbpf")
+        spec.mapper = SourceSpec::MapperKind::ParticleFilter;
+    else if (mapper == "odometry")
+        spec.mapper = SourceSpec::MapperKind::Odometry;
+    else
+        throw UsageError("--mapper must be rbpf or odometry");
+    for (const std::string& p : args.all("param")) {
+        const auto eq = p.find('=');
+        if (eq == std::string::npos) throw UsageError("--param takes NAME=VALUE, got '" + p + "'");
+        try {
+            std::size_t used = 0;
+            const double v = std::stod(p.substr(eq + 1), &used);
+            if (used != p.size() - eq - 1) throw std::invalid_argument("");
+            spec.mapper_params[p.substr(0, eq)] = v;
+        } catch (const std::logic_error&) {
+            throw UsageError("--param " + p + ": the value is not a number");
+        }
+    }
+    {
+        GMappingParams check;  // reject unknown names and bad values before starting
+        for (const auto& [name, value] : spec.mapper_params) {
+            try {
+                setGMappingParam(check, name, value);
+            } catch (const std::invalid_argument& e) {
+                throw UsageError(e.what());
+            }
+        }
+    }
+    spec.scenario_dirs = defaultScenarioDirs(executableDir());
+    const fs::path out_dir = args.value("out").value_or("augmap-out");
+    const bool quiet = args.has("quiet");
+
+    const auto wall0 = std::chrono::steady_clock::now();
+    const double cpu0 = processCpuSeconds();
+    std::unique_ptr<MappingPipeline> pipeline = makePipeline(spec);  // throws on bad input
+    if (!quiet)
+        std::fprintf(stderr, "mapping %s with %s\n", pipeline->source().description().c_str(),
+                     pipeline->mapper().name().c_str());
+
+    Progress progress(!quiet);
+    std::size_t warned = 0;
+    double first_stamp = std::numeric_limits<double>::quiet_NaN();
+    std::optional<MapUpdate> last;
+    while (!pipeline->finished()) {
+        if (auto u = pipeline->step()) last = std::move(u);
+        if (std::isnan(first_stamp) && pipeline->scansProcessed() > 0)
+            first_stamp = pipeline->stamp();
+        const auto& w = pipeline->source().warnings();
+        for (; warned < w.size(); ++warned) {
+            if (!quiet) std::fprintf(stderr, "\n");
+            std::fprintf(stderr, "warning: %s\n", w[warned].c_str());
+        }
+        if (pipeline->scansProcessed() % 10 == 0)
+            progress.update(pipeline->source().progress(), pipeline->scansProcessed(),
+                            pipeline->stamp());
+    }
+    progress.update(1.0, pipeline->scansProcessed(), pipeline->stamp());
+    progress.done();
+    if (pipeline->scansProcessed() == 0)
+        throw std::runtime_error(pipeline->source().description() + ": no laser scans found");
+    MapUpdate final_update = pipeline->publish();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const double cpu = processCpuSeconds() - cpu0;
+
+    // The map handed to navigation: M by Table I (occupied iff g >= 60), with any edits in force.
+    Merger nav;
+    nav.setEdits(pipeline->merger().edits() ? *pipeline->merger().edits()
+                                            : EditLayer(final_update.robot->info().resolution));
+    const MergeResult merged = nav.merge(*final_update.robot);
+    const CellCounts cells = countCells(merged.m);
+
+    std::error_code ec;
+    fs::create_directories(out_dir, ec);
+    if (ec)
+        throw RunFailure("cannot create output folder " + out_dir.string() + ": " + ec.message());
+    const std::vector<TimedPose> traj = pipeline->mapper().trajectory();
+    nlohmann::json metrics = {
+        {"source", pipeline->source().description()},
+        {"mapper", pipeline->mapper().name()},
+        {"particles", final_update.health.particles},
+        {"seed", spec.seed},
+        {"threads", spec.threads},
+        {"wall_seconds", wall},
+        {"cpu_seconds", cpu},
+        {"peak_rss_mb", processPeakRssMiB()},
+        {"scans_read", pipeline->scansProcessed()},
+        {"scans_processed", final_update.health.map_updates},
+        {"map_publications", final_update.map_updates},
+        {"sensor_seconds",
+         pipeline->stamp() - (std::isnan(first_stamp) ? pipeline->stamp() : first_stamp)},
+        {"skipped_lines", pipeline->source().skippedLines()},
+        {"resamples", final_update.health.resamples},
+        {"neff", final_update.health.neff},
+        {"map",
+         {{"width", merged.m.width()},
+          {"height", merged.m.height()},
+          {"resolution", merged.m.info().resolution},
+          {"origin", {merged.m.info().origin_x, merged.m.info().origin_y}}}},
+        {"cells",
+         {{"total", merged.m.info().cellCount()},
+          {"occupied", cells.occupied},
+          {"free", cells.free},
+          {"unknown", cells.unknown}}},
+    };
+    const double sensor = metrics["sensor_seconds"].get<double>();
+    metrics["realtime_factor"] = wall > 0 ? sensor / wall : 0.0;
+
+    try {
+        saveMap(merged.m, out_dir / "map.yaml");
+        writeFileAtomic(out_dir / "trajectory.txt", trajectoryText(traj));
+        writeFileAtomic(out_dir / "metrics.json", metrics.dump(2) + "\n");
+    } catch (const IoError& e) {
+        throw RunFailure(e.what());
+    }
+    std::fprintf(
+        stderr,
+        "%zu scans (%d integrated) in %.2f s wall, %.2f s CPU (%.1fx real time), peak RSS %.0f "
+        "MiB\n"
+        "skipped %zu malformed lines\nwrote %s/{map.yaml,map.pgm,trajectory.txt,metrics.json}\n",
+        pipeline->scansProcessed(), final_update.health.map_updates, wall, cpu,
+        metrics["realtime_factor"].get<double>(), processPeakRssMiB(),
+        pipeline->source().skippedLines(), out_dir.string().c_str());
+    return 0;
+}
+
+}  // namespace augmap::cli

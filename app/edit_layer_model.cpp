@@ -1,0 +1,148 @@
+#include "edit_layer_model.h"
+
+namespace augmap {
+
+EditLayerModel::EditLayerModel(QObject* parent) : QObject(parent) {}
+
+void EditLayerModel::reset(double resolution) {
+    std::vector<WorldCell> cells;
+    for (const auto& [w, v] : m_layer.cells()) cells.push_back(w);
+    m_layer = EditLayer(resolution);
+    m_sent = EditLayer(resolution);
+    m_touched.clear();
+    m_undo.clear();
+    m_redo.clear();
+    m_stroke.clear();
+    m_in_stroke = false;
+    finishChange(cells);
+}
+
+void EditLayerModel::beginStroke() {
+    if (m_in_stroke) endStroke();
+    m_in_stroke = true;
+    m_stroke.clear();
+}
+
+bool EditLayerModel::setCell(const WorldCell& w, int value) {
+    const std::int8_t before = m_layer.get(w);
+    if (before == value) return false;
+    m_layer.set(w, value);  // throws EditError on a bad value, before anything changed
+    m_touched.insert(w);
+    const CellChange c{w, before, static_cast<std::int8_t>(value)};
+    if (m_in_stroke) {
+        m_stroke.push_back(c);
+        ++m_revision;
+        emit cellsChanged({w});
+        emit changed();
+    } else {
+        m_undo.push_back({c});
+        m_redo.clear();
+        finishChange({w});
+    }
+    return true;
+}
+
+void EditLayerModel::endStroke() {
+    if (!m_in_stroke) return;
+    m_in_stroke = false;
+    if (m_stroke.empty()) return;
+    m_undo.push_back(std::move(m_stroke));
+    m_stroke.clear();
+    m_redo.clear();
+    emit changed();
+}
+
+int EditLayerModel::applyChanges(const std::vector<EditChange>& changes) {
+    for (const auto& c : changes)
+        if (!isValidEdit(c.value)) throw EditError("edit value is not one of 0, 100, -100");
+    Stroke s;
+    std::vector<WorldCell> cells;
+    for (const auto& c : changes) {
+        const std::int8_t before = m_layer.get(c.cell);
+        if (before == c.value) continue;
+        m_layer.set(c.cell, c.value);
+        m_touched.insert(c.cell);
+        s.push_back({c.cell, before, c.value});
+        cells.push_back(c.cell);
+    }
+    if (s.empty()) return 0;
+    const int n = static_cast<int>(s.size());
+    m_undo.push_back(std::move(s));
+    m_redo.clear();
+    finishChange(cells);
+    return n;
+}
+
+void EditLayerModel::replay(const Stroke& s, bool forward) {
+    std::vector<WorldCell> cells;
+    cells.reserve(s.size());
+    if (forward) {
+        for (const auto& c : s) {
+            m_layer.set(c.cell, c.after);
+            m_touched.insert(c.cell);
+            cells.push_back(c.cell);
+        }
+    } else {
+        for (auto it = s.rbegin(); it != s.rend(); ++it) {
+            m_layer.set(it->cell, it->before);
+            m_touched.insert(it->cell);
+            cells.push_back(it->cell);
+        }
+    }
+    finishChange(cells);
+}
+
+void EditLayerModel::undo() {
+    endStroke();
+    if (m_undo.empty()) return;
+    Stroke s = std::move(m_undo.back());
+    m_undo.pop_back();
+    replay(s, false);
+    m_redo.push_back(std::move(s));
+    emit changed();
+}
+
+void EditLayerModel::redo() {
+    endStroke();
+    if (m_redo.empty()) return;
+    Stroke s = std::move(m_redo.back());
+    m_redo.pop_back();
+    replay(s, true);
+    m_undo.push_back(std::move(s));
+    emit changed();
+}
+
+void EditLayerModel::clearAll() {
+    std::vector<EditChange> changes;
+    for (const auto& [w, v] : m_layer.cells()) changes.push_back({w, kEditNone});
+    applyChanges(changes);
+}
+
+void EditLayerModel::finishChange(const std::vector<WorldCell>& cells) {
+    ++m_revision;
+    if (!cells.empty()) emit cellsChanged(cells);
+    emit changed();
+}
+
+EditLayerPtr EditLayerModel::takeSnapshot() {
+    m_sent = m_layer;
+    m_touched.clear();
+    emit changed();
+    return std::make_shared<const EditLayer>(m_layer);
+}
+
+EditChangesPtr EditLayerModel::takePendingChanges() {
+    auto out = std::make_shared<std::vector<EditChange>>();
+    for (const WorldCell& w : m_touched) {
+        const std::int8_t v = m_layer.get(w);
+        if (m_sent.get(w) != v) {
+            out->push_back({w, v});
+            m_sent.set(w, v);
+        }
+    }
+    m_touched.clear();
+    emit changed();
+    return out;
+}
+
+}  // namespace augmap

@@ -1,0 +1,84 @@
+#pragma once
+
+#include <QtQml/qqmlregistration.h>
+#include <QObject>
+
+#include <unordered_set>
+#include <vector>
+
+#include "map_snapshot.h"
+
+namespace augmap {
+
+// The operator's edit layer U on the UI thread, with undo / redo by stroke.
+// A stroke (one press-drag-release, or one tool action) is one undo step; undo restores the
+// exact previous value of every cell it touched.
+class EditLayerModel : public QObject {
+    Q_OBJECT
+    QML_ELEMENT
+    QML_UNCREATABLE("EditLayerModel is owned by SessionController")
+    Q_PROPERTY(int count READ count NOTIFY changed)
+    Q_PROPERTY(int pendingCount READ pendingCount NOTIFY changed)
+    Q_PROPERTY(bool canUndo READ canUndo NOTIFY changed)
+    Q_PROPERTY(bool canRedo READ canRedo NOTIFY changed)
+    Q_PROPERTY(quint64 revision READ revision NOTIFY changed)
+
+public:
+    explicit EditLayerModel(QObject* parent = nullptr);
+
+    const EditLayer& layer() const { return m_layer; }
+    // Starts a new empty layer at `resolution` (a new map); clears history.
+    void reset(double resolution);
+
+    // Groups the following setCell calls into one undo step.
+    void beginStroke();
+    // Sets the edit of world cell w (0 removes); returns true if it changed. Outside a stroke
+    // each call is its own undo step.
+    bool setCell(const WorldCell& w, int value);
+    void endStroke();
+    // Applies a batch of changes as one undo step (tools that edit regions).
+    int applyChanges(const std::vector<EditChange>& changes);
+
+    Q_INVOKABLE void undo();
+    Q_INVOKABLE void redo();
+    // Removes every edit (one undo step).
+    Q_INVOKABLE void clearAll();
+
+    int count() const { return static_cast<int>(m_layer.size()); }
+    int pendingCount() const { return static_cast<int>(m_touched.size()); }
+    bool canUndo() const { return !m_undo.empty(); }
+    bool canRedo() const { return !m_redo.empty(); }
+    // Increases with every change of the layer.
+    quint64 revision() const { return m_revision; }
+
+    // An immutable copy of the whole layer to send; marks everything as sent.
+    EditLayerPtr takeSnapshot();
+    // The changes since the last send (whole or incremental); marks them as sent.
+    EditChangesPtr takePendingChanges();
+
+signals:
+    void changed();
+    // Cells whose edit changed (for redrawing); emitted synchronously on the UI thread.
+    void cellsChanged(const std::vector<augmap::WorldCell>& cells);
+
+private:
+    struct CellChange {
+        WorldCell cell;
+        std::int8_t before;
+        std::int8_t after;
+    };
+    using Stroke = std::vector<CellChange>;
+    void replay(const Stroke& s, bool forward);
+    void finishChange(const std::vector<WorldCell>& cells);
+
+    EditLayer m_layer;
+    EditLayer m_sent;
+    std::unordered_set<WorldCell, WorldCellHash> m_touched;  // cells changed since last send
+    std::vector<Stroke> m_undo, m_redo;
+    Stroke m_stroke;
+    std::vector<WorldCell> m_stroke_cells;
+    bool m_in_stroke = false;
+    quint64 m_revision = 0;
+};
+
+}  // namespace augmap

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <QMetaType>
+
+#include <memory>
+#include <vector>
+
+#include "grid/dirty_tiles.h"
+#include "grid/occupancy_grid.h"
+#include "merge/edit_layer.h"
+#include "pipeline/source_spec.h"
+#include "slam/mapper.h"
+
+namespace augmap {
+
+// Everything the UI draws from one mapper publication. Built once in the worker thread and
+// never modified afterwards: it crosses threads as std::shared_ptr<const MapSnapshot>.
+struct MapSnapshot {
+    std::shared_ptr<const OccupancyGrid> robot;   // G: the best particle's map
+    std::shared_ptr<const OccupancyGrid> merged;  // H: the merger's output for the operator
+    DirtyTiles dirty;  // tiles of H/G that differ from the previous snapshot (all if new geometry)
+    Pose2D pose;
+    std::shared_ptr<const std::vector<TimedPose>> trajectory;
+    std::vector<std::pair<float, float>> scan_points;  // world coordinates of the last scan's hits
+    double stamp = 0.0;
+    std::size_t scans_processed = 0;
+    std::size_t map_updates = 0;
+    std::uint64_t run_id = 0;          // SourceSpec::run_id of the run that produced it
+    std::uint64_t edits_revision = 0;  // revision of the last edit layer the merger had
+    MapperHealth health;
+    double progress = 0.0;
+};
+
+using MapSnapshotPtr = std::shared_ptr<const MapSnapshot>;
+using EditLayerPtr = std::shared_ptr<const EditLayer>;
+using EditChangesPtr = std::shared_ptr<const std::vector<EditChange>>;
+
+}  // namespace augmap
+
+Q_DECLARE_METATYPE(augmap::MapSnapshotPtr)
+Q_DECLARE_METATYPE(augmap::EditLayerPtr)
+Q_DECLARE_METATYPE(augmap::EditChangesPtr)
+Q_DECLARE_METATYPE(augmap::Pose2D)
+Q_DECLARE_METATYPE(augmap::SourceSpecPtr)

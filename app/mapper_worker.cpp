@@ -1,0 +1,158 @@
+#include "mapper_worker.h"
+
+#include <cmath>
+#include <exception>
+
+#include "pipeline/mapping_pipeline.h"
+
+namespace augmap {
+namespace {
+constexpr int kTileSize = 256;
+constexpr qint64 kTickBudgetMs = 15;  // keep the worker's event loop responsive to edits
+}  // namespace
+
+MapperWorker::MapperWorker() : m_timer(this) {
+    m_timer.setInterval(5);
+    connect(&m_timer, &QTimer::timeout, this, &MapperWorker::tick);
+}
+
+MapperWorker::~MapperWorker() = default;
+
+void MapperWorker::start(SourceSpecPtr spec) {
+    stop();
+    try {
+        m_pipeline = makePipeline(*spec);
+    } catch (const std::exception& e) {
+        emit failed(QString::fromStdString(e.what()));
+        return;
+    }
+    m_prev_robot.reset();
+    m_prev_merged.reset();
+    m_edits_revision = 0;
+    m_run_id = spec->run_id;
+    emit runStarted(QString::fromStdString(m_pipeline->source().description()));
+    restartClock();
+    m_sensor_start = -1.0;
+    if (!m_paused) m_timer.start();
+}
+
+void MapperWorker::stop() {
+    m_timer.stop();
+    m_pipeline.reset();
+}
+
+void MapperWorker::restartClock() {
+    m_clock.restart();
+    m_sensor_start = m_pipeline ? m_pipeline->stamp() : 0.0;
+}
+
+void MapperWorker::setSpeed(double factor) {
+    m_speed = factor < 0 ? 1.0 : factor;
+    restartClock();
+}
+
+void MapperWorker::setPaused(bool paused) {
+    m_paused = paused;
+    if (paused) {
+        m_timer.stop();
+    } else if (m_pipeline && !m_pipeline->finished()) {
+        restartClock();
+        m_timer.start();
+    }
+}
+
+void MapperWorker::setEdits(EditLayerPtr layer, quint64 revision) {
+    if (!m_pipeline || !layer) return;
+    try {
+        m_pipeline->setEdits(*layer);
+    } catch (const std::exception& e) {
+        emit failed(QString::fromStdString(e.what()));
+        return;
+    }
+    acknowledgeEdits(revision);
+}
+
+void MapperWorker::acknowledgeEdits(quint64 revision) {
+    m_edits_revision = revision;
+    emit editsAcknowledged(revision);
+    if (m_pipeline->scansProcessed() > 0) emitSnapshot(m_pipeline->publish());  // H with them
+}
+
+void MapperWorker::applyEditChanges(EditChangesPtr changes, double resolution, quint64 revision) {
+    if (!m_pipeline || !changes) return;
+    try {
+        m_pipeline->applyEditChanges(*changes, resolution);
+    } catch (const std::exception& e) {
+        emit failed(QString::fromStdString(e.what()));
+        return;
+    }
+    acknowledgeEdits(revision);
+}
+
+void MapperWorker::resetPose(Pose2D pose) {
+    if (!m_pipeline) return;
+    m_pipeline->resetPose(pose);
+    if (m_pipeline->scansProcessed() > 0) emitSnapshot(m_pipeline->publish());
+}
+
+void MapperWorker::tick() {
+    if (!m_pipeline) return;
+    QElapsedTimer budget;
+    budget.start();
+    try {
+        while (budget.elapsed() < kTickBudgetMs) {
+            if (m_sensor_start < 0.0 && m_pipeline->scansProcessed() > 0) restartClock();
+            if (m_speed > 0.0 && m_sensor_start >= 0.0) {
+                const double allowed =
+                    m_sensor_start + static_cast<double>(m_clock.elapsed()) * 1e-3 * m_speed;
+                if (m_pipeline->stamp() > allowed) break;  // ahead of real time: wait
+            }
+            std::optional<MapUpdate> u = m_pipeline->step();
+            if (u) {
+                emitSnapshot(std::move(*u));
+                break;  // let queued edits in between publications
+            }
+            if (m_pipeline->finished()) {
+                m_timer.stop();
+                emitSnapshot(m_pipeline->publish());
+                emit runFinished(m_pipeline->source().skippedLines());
+                return;
+            }
+        }
+    } catch (const std::exception& e) {
+        m_timer.stop();
+        emit failed(QString::fromStdString(e.what()));
+    }
+}
+
+void MapperWorker::emitSnapshot(MapUpdate&& u) {
+    auto s = std::make_shared<MapSnapshot>();
+    s->dirty = changedTiles(*u.merged, m_prev_merged.get(), kTileSize);
+    s->dirty.unite(changedTiles(*u.robot, m_prev_robot.get(), kTileSize));
+    s->robot = u.robot;
+    s->merged = u.merged;
+    s->pose = u.pose;
+    s->trajectory = std::make_shared<const std::vector<TimedPose>>(std::move(u.trajectory));
+    const LaserScan& scan = u.last_scan;
+    const Pose2D laser = u.pose.compose(scan.laser_offset);
+    s->scan_points.reserve(scan.ranges.size());
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+        if (!scan.isHit(i)) continue;
+        const double a =
+            laser.theta + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+        s->scan_points.emplace_back(static_cast<float>(laser.x + scan.ranges[i] * std::cos(a)),
+                                    static_cast<float>(laser.y + scan.ranges[i] * std::sin(a)));
+    }
+    s->stamp = u.stamp;
+    s->scans_processed = u.scans_processed;
+    s->map_updates = u.map_updates;
+    s->run_id = m_run_id;
+    s->edits_revision = m_edits_revision;
+    s->health = u.health;
+    s->progress = u.progress;
+    m_prev_robot = u.robot;
+    m_prev_merged = u.merged;
+    emit snapshotReady(std::move(s));
+}
+
+}  // namespace augmap

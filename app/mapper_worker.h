@@ -1,0 +1,65 @@
+#pragma once
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+
+#include <memory>
+
+#include "map_snapshot.h"
+
+namespace augmap {
+
+class MappingPipeline;
+struct MapUpdate;
+
+// Runs source -> mapper -> merger in its own thread. A parentless QObject moved to a QThread:
+// it is driven only through its slots (queued, typed) and answers only through its signals,
+// carrying immutable snapshots. It shares no mutable state with the UI.
+class MapperWorker : public QObject {
+    Q_OBJECT
+public:
+    MapperWorker();
+    ~MapperWorker() override;
+
+public slots:
+    // Opens the source of `spec` and starts mapping (replacing any current run).
+    void start(augmap::SourceSpecPtr spec);
+    // Replaces U (the whole edit layer); the next H carries it. Publishes at once.
+    void setEdits(augmap::EditLayerPtr layer, quint64 revision);
+    // Applies incremental edit changes (auto-sync); the next H carries them.
+    void applyEditChanges(augmap::EditChangesPtr changes, double resolution, quint64 revision);
+    // Playback speed relative to sensor time; 0 means as fast as possible.
+    void setSpeed(double factor);
+    void setPaused(bool paused);
+    // Operator pose correction; publishes at once.
+    void resetPose(augmap::Pose2D pose);
+    // Stops the run and releases the source.
+    void stop();
+
+signals:
+    void snapshotReady(augmap::MapSnapshotPtr snapshot);
+    // The merger now holds the edits of `revision`.
+    void editsAcknowledged(quint64 revision);
+    void runStarted(QString description);
+    void runFinished(quint64 skippedLines);
+    void failed(QString message);
+
+private:
+    void tick();
+    void emitSnapshot(MapUpdate&& update);
+    void restartClock();
+    void acknowledgeEdits(quint64 revision);
+
+    std::unique_ptr<MappingPipeline> m_pipeline;
+    QTimer m_timer;
+    QElapsedTimer m_clock;
+    double m_speed = 1.0;
+    bool m_paused = false;
+    double m_sensor_start = 0.0;
+    quint64 m_edits_revision = 0;
+    std::uint64_t m_run_id = 0;
+    std::shared_ptr<const OccupancyGrid> m_prev_robot, m_prev_merged;
+};
+
+}  // namespace augmap

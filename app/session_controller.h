@@ -1,0 +1,148 @@
+#pragma once
+
+#include <QtQml/qqmlregistration.h>
+#include <QObject>
+#include <QStringList>
+#include <QThread>
+#include <QTimer>
+#include <QUrl>
+
+#include "edit_layer_model.h"
+#include "map_snapshot.h"
+
+namespace augmap {
+
+class MapperWorker;
+
+// The UI thread's side of a mapping session: owns the worker thread, the edit layer and the
+// snapshot shown in the view. Talks to the worker only through typed queued signals.
+class SessionController : public QObject {
+    Q_OBJECT
+    QML_ELEMENT
+    Q_PROPERTY(augmap::EditLayerModel* editLayer READ editLayer CONSTANT)
+    Q_PROPERTY(bool running READ running NOTIFY stateChanged)
+    Q_PROPERTY(bool paused READ paused WRITE setPaused NOTIFY stateChanged)
+    Q_PROPERTY(bool finished READ finished NOTIFY stateChanged)
+    Q_PROPERTY(double speed READ speed WRITE setSpeed NOTIFY stateChanged)
+    Q_PROPERTY(bool liveView READ liveView WRITE setLiveView NOTIFY stateChanged)
+    Q_PROPERTY(bool autoSync READ autoSync WRITE setAutoSync NOTIFY stateChanged)
+    Q_PROPERTY(QString sourceName READ sourceName NOTIFY stateChanged)
+    Q_PROPERTY(QString mapperName READ mapperName WRITE setMapperName NOTIFY stateChanged)
+    Q_PROPERTY(QString lastError READ lastError NOTIFY errorOccurred)
+    Q_PROPERTY(bool hasLatest READ hasLatest NOTIFY latestChanged)
+    Q_PROPERTY(double sensorTime READ sensorTime NOTIFY latestChanged)
+    Q_PROPERTY(int scansProcessed READ scansProcessed NOTIFY latestChanged)
+    Q_PROPERTY(int mapUpdates READ mapUpdates NOTIFY latestChanged)
+    Q_PROPERTY(double progress READ progress NOTIFY latestChanged)
+    Q_PROPERTY(int particles READ particles NOTIFY latestChanged)
+    Q_PROPERTY(double neff READ neff NOTIFY latestChanged)
+    Q_PROPERTY(int resamples READ resamples NOTIFY latestChanged)
+    Q_PROPERTY(double matchScore READ matchScore NOTIFY latestChanged)
+    Q_PROPERTY(bool viewIsLatest READ viewIsLatest NOTIFY viewSnapshotChanged)
+    // Edit revision that the newest merged map H carries.
+    Q_PROPERTY(quint64 latestEditsRevision READ latestEditsRevision NOTIFY latestChanged)
+    Q_PROPERTY(quint64 acknowledgedRevision READ acknowledgedRevision NOTIFY editsAcknowledged)
+    Q_PROPERTY(int lastSentCount READ lastSentCount NOTIFY editsSent)
+    Q_PROPERTY(QStringList scenarios READ scenarios CONSTANT)
+
+public:
+    explicit SessionController(QObject* parent = nullptr);
+    ~SessionController() override;
+
+    EditLayerModel* editLayer() { return &m_edits; }
+    bool running() const { return m_running; }
+    bool paused() const { return m_paused; }
+    void setPaused(bool p);
+    bool finished() const { return m_finished; }
+    double speed() const { return m_speed; }
+    void setSpeed(double s);
+    bool liveView() const { return m_live; }
+    void setLiveView(bool live);
+    bool autoSync() const { return m_auto_sync; }
+    void setAutoSync(bool on);
+    QString sourceName() const { return m_source_name; }
+    QString mapperName() const;
+    void setMapperName(const QString& name);
+    QString lastError() const { return m_last_error; }
+    bool hasLatest() const { return m_latest != nullptr; }
+    double sensorTime() const { return m_latest ? m_latest->stamp : 0.0; }
+    int scansProcessed() const {
+        return m_latest ? static_cast<int>(m_latest->scans_processed) : 0;
+    }
+    int mapUpdates() const { return m_latest ? static_cast<int>(m_latest->map_updates) : 0; }
+    double progress() const { return m_latest ? m_latest->progress : 0.0; }
+    int particles() const { return m_latest ? m_latest->health.particles : 0; }
+    double neff() const { return m_latest ? m_latest->health.neff : 0.0; }
+    int resamples() const { return m_latest ? m_latest->health.resamples : 0; }
+    double matchScore() const { return m_latest ? m_latest->health.match_score : 0.0; }
+    bool viewIsLatest() const { return m_view == m_latest; }
+    quint64 acknowledgedRevision() const { return m_acked; }
+    quint64 latestEditsRevision() const { return m_latest ? m_latest->edits_revision : 0; }
+    int lastSentCount() const { return m_last_sent; }
+    QStringList scenarios() const;
+
+    // The snapshot shown in the view (the last acquired one).
+    MapSnapshotPtr viewSnapshot() const { return m_view; }
+    // The newest snapshot from the worker.
+    MapSnapshotPtr latestSnapshot() const { return m_latest; }
+    // Starts mapping what `spec` describes.
+    void start(SourceSpec spec);
+    const SourceSpec& spec() const { return m_spec; }
+
+    // Starts the simulated scenario `name` (e.g. "lab") or a scenario file path.
+    Q_INVOKABLE void startScenario(const QString& name);
+    // Opens and replays a CARMEN log (path or file:// URL).
+    Q_INVOKABLE void openLog(const QString& pathOrUrl);
+    Q_INVOKABLE void play() { setPaused(false); }
+    Q_INVOKABLE void pause() { setPaused(true); }
+    Q_INVOKABLE void stop();
+    // Pulls the latest H into the view.
+    Q_INVOKABLE void acquireMap();
+    // Sends the whole edit layer to the merger.
+    Q_INVOKABLE void sendMap();
+    // Operator pose correction (map frame).
+    Q_INVOKABLE void correctPose(double x, double y, double theta);
+    // The edit value the merger was last sent for grid cell (cx, cy) of the shown map.
+    Q_INVOKABLE int sentEditAt(int cx, int cy) const;
+
+signals:
+    void stateChanged();
+    void latestChanged();
+    void viewSnapshotChanged();
+    void errorOccurred(QString message);
+    void editsAcknowledged(quint64 revision);
+    void editsSent(int count);
+    void poseCorrectionRequested();
+    void runFinished();
+
+    // To the worker (queued; typed; immutable payloads).
+    void startRequested(augmap::SourceSpecPtr spec);
+    void stopRequested();
+    void editsOut(augmap::EditLayerPtr layer, quint64 revision);
+    void editChangesOut(augmap::EditChangesPtr changes, double resolution, quint64 revision);
+    void speedOut(double factor);
+    void pausedOut(bool paused);
+    void poseOut(augmap::Pose2D pose);
+
+private:
+    void onSnapshot(MapSnapshotPtr s);
+    void onFailed(const QString& message);
+    void syncPending();
+
+    EditLayerModel m_edits;
+    QThread m_thread;
+    MapperWorker* m_worker = nullptr;  // lives in m_thread; deleted by its finished signal
+    SourceSpec m_spec;
+    MapSnapshotPtr m_latest, m_view;
+    EditLayerPtr m_sent_layer;
+    QTimer m_sync_timer;
+    bool m_running = false, m_paused = false, m_finished = false, m_live = true,
+         m_auto_sync = false;
+    double m_speed = 1.0;
+    QString m_source_name, m_last_error;
+    quint64 m_acked = 0;
+    std::uint64_t m_run_id = 0;
+    int m_last_sent = 0;
+};
+
+}  // namespace augmap

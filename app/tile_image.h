@@ -1,0 +1,34 @@
+#pragma once
+
+#include <QColor>
+#include <QImage>
+
+#include "grid/occupancy_grid.h"
+#include "merge/edit_layer.h"
+
+namespace augmap {
+
+// The colours of the tile grid. Edited cells look different from robot cells.
+namespace palette {
+inline constexpr QRgb kOccupied = 0xff000000;  // black
+inline constexpr QRgb kFree = 0xffffffff;      // white
+inline constexpr QRgb kUnknown = 0xff9e9e9e;   // grey
+inline constexpr QRgb kAdded = 0xff1565c0;     // operator-added: blue
+inline constexpr QRgb kDeleted = 0xffef5350;   // operator-deleted: red
+}  // namespace palette
+
+// Colour of one cell from the robot value g, the merged value h and the operator's edit u.
+constexpr QRgb cellColour(int g, int h, int u) {
+    if (u == kEditOccupied) return palette::kAdded;
+    if (u == kEditFree) return g < 0 ? palette::kUnknown : palette::kDeleted;
+    if (h >= kOccupiedThreshold) return palette::kOccupied;
+    if (g < 0) return palette::kUnknown;
+    return palette::kFree;
+}
+
+// The image of cells `rect` of the map (top image row = highest grid row), coloured by
+// cellColour from G, H and the edit layer (which may be null). G and H share one geometry.
+QImage renderTile(const OccupancyGrid& robot, const OccupancyGrid& merged, const EditLayer* edits,
+                  const CellRect& rect);
+
+}  // namespace augmap

@@ -1,0 +1,85 @@
+#include <QSignalSpy>
+#include <QtTest>
+
+#include "edit_layer_model.h"
+
+using namespace augmap;
+
+class TstEditLayerModel : public QObject {
+    Q_OBJECT
+private slots:
+    void strokeIsOneUndoStep() {
+        EditLayerModel m;
+        m.reset(0.05);
+        m.setCell({1, 1}, 100);  // its own step
+        m.beginStroke();
+        for (int x = 0; x < 10; ++x) m.setCell({x, 5}, 100);
+        m.setCell({1, 1}, -100);  // overwrite inside the stroke
+        m.endStroke();
+        QCOMPARE(m.count(), 11);
+        m.undo();
+        QCOMPARE(m.count(), 1);
+        QCOMPARE(m.layer().get({1, 1}), std::int8_t(100));  // exact previous value restored
+        m.undo();
+        QCOMPARE(m.count(), 0);
+        QVERIFY(!m.canUndo());
+        m.redo();
+        m.redo();
+        QCOMPARE(m.count(), 11);
+        QCOMPARE(m.layer().get({1, 1}), std::int8_t(-100));
+        QVERIFY(!m.canRedo());
+    }
+    void newEditClearsRedo() {
+        EditLayerModel m;
+        m.setCell({0, 0}, 100);
+        m.undo();
+        QVERIFY(m.canRedo());
+        m.setCell({2, 2}, 100);
+        QVERIFY(!m.canRedo());
+    }
+    void rejectsBadValues() {
+        EditLayerModel m;
+        QVERIFY_THROWS_EXCEPTION(EditError, m.setCell({0, 0}, 42));
+        QCOMPARE(m.count(), 0);
+        QVERIFY(!m.canUndo());
+        QVERIFY_THROWS_EXCEPTION(EditError, m.applyChanges({{{0, 0}, 100}, {{1, 0}, 3}}));
+        QCOMPARE(m.count(), 0);
+    }
+    void pendingChangesAreExact() {
+        EditLayerModel m;
+        m.setCell({0, 0}, 100);
+        m.setCell({1, 0}, -100);
+        auto first = m.takePendingChanges();
+        QCOMPARE(first->size(), std::size_t(2));
+        QCOMPARE(m.pendingCount(), 0);
+        m.setCell({0, 0}, 0);  // removal is a change
+        m.setCell({5, 5}, 100);
+        m.setCell({5, 5}, 0);  // back to what was sent: no change
+        auto second = m.takePendingChanges();
+        QCOMPARE(second->size(), std::size_t(1));
+        QCOMPARE(second->front(), (EditChange{{0, 0}, 0}));
+        auto whole = m.takeSnapshot();
+        QCOMPARE(whole->size(), std::size_t(1));
+        QCOMPARE(whole->get({1, 0}), std::int8_t(-100));
+    }
+    void signalsChangedCells() {
+        EditLayerModel m;
+        QSignalSpy spy(&m, &EditLayerModel::cellsChanged);
+        m.applyChanges({{{3, 4}, 100}, {{3, 5}, 100}});
+        QCOMPARE(spy.count(), 1);
+        m.undo();
+        QCOMPARE(spy.count(), 2);
+    }
+    void clearAllIsUndoable() {
+        EditLayerModel m;
+        m.applyChanges({{{3, 4}, 100}, {{3, 5}, -100}});
+        m.clearAll();
+        QCOMPARE(m.count(), 0);
+        m.undo();
+        QCOMPARE(m.count(), 2);
+        QCOMPARE(m.layer().get({3, 5}), std::int8_t(-100));
+    }
+};
+
+QTEST_GUILESS_MAIN(TstEditLayerModel)
+#include "tst_edit_layer_model.moc"
