@@ -161,6 +161,12 @@ void SessionController::onSnapshot(MapSnapshotPtr s) {
         emit viewSnapshotChanged();  // viewIsLatest changed
 }
 
+void SessionController::presentSnapshot(MapSnapshotPtr s) {
+    auto copy = std::make_shared<MapSnapshot>(*s);
+    copy->run_id = m_run_id;
+    onSnapshot(std::move(copy));
+}
+
 void SessionController::onFailed(const QString& message) {
     m_last_error = message;
     m_running = false;

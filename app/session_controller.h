@@ -85,6 +85,8 @@ public:
     MapSnapshotPtr viewSnapshot() const { return m_view; }
     // The newest snapshot from the worker.
     MapSnapshotPtr latestSnapshot() const { return m_latest; }
+    // Shows `s` as the newest snapshot of the current run (a loaded map, a benchmark).
+    void presentSnapshot(MapSnapshotPtr s);
     // Starts mapping what `spec` describes.
     void start(SourceSpec spec);
     const SourceSpec& spec() const { return m_spec; }

@@ -1,0 +1,139 @@
+// Frame time of the tile grid on a 4000 x 4000 cell map while panning (and while the map keeps
+// changing a few tiles at a time, as during live mapping). Run in a real window:
+//   xvfb-run -a -s "-screen 0 1600x1000x24" build/tests/bench/bench_tile_grid [frames]
+#include <QElapsedTimer>
+#include <QGuiApplication>
+#include <QQuickWindow>
+#include <QTimer>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include "session_controller.h"
+#include "tile_grid_item.h"
+
+using namespace augmap;
+
+namespace {
+
+// A 4000 x 4000 map at 5 cm (200 m x 200 m): free rooms, walls every 5 m, unknown outside.
+std::shared_ptr<OccupancyGrid> makeBigMap(int n) {
+    auto g = std::make_shared<OccupancyGrid>(GridInfo{0.05, -100.0, -100.0, n, n}, kUnknown);
+    auto& d = g->mutableData();
+    for (int y = 50; y < n - 50; ++y)
+        for (int x = 50; x < n - 50; ++x) {
+            const bool wall = x % 100 < 2 || y % 100 < 2;
+            const bool door = (x % 100 > 40 && x % 100 < 60) || (y % 100 > 40 && y % 100 < 60);
+            d[static_cast<std::size_t>(y) * n + x] =
+                wall && !door ? 100 : static_cast<std::int8_t>((x * 7 + y) % 20);
+        }
+    return g;
+}
+
+struct Stats {
+    double mean = 0, p50 = 0, p95 = 0, max = 0;
+};
+
+Stats stats(std::vector<double> v) {
+    Stats s;
+    if (v.empty()) return s;
+    std::sort(v.begin(), v.end());
+    s.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+    s.p50 = v[v.size() / 2];
+    s.p95 = v[std::min(v.size() - 1, v.size() * 95 / 100)];
+    s.max = v.back();
+    return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    qputenv("QSG_RENDER_LOOP", "basic");  // frames in lock step with this thread: measurable
+    QGuiApplication app(argc, argv);
+    const int frames = argc > 1 ? std::max(50, std::atoi(argv[1])) : 600;
+    const int n = 4000;
+
+    SessionController session;
+    QQuickWindow window;
+    window.resize(1280, 800);
+    auto* grid = new TileGridItem(window.contentItem());
+    grid->setSize(QSizeF(1280, 800));
+    grid->setSession(&session);
+
+    auto robot = makeBigMap(n);
+    auto snap = std::make_shared<MapSnapshot>();
+    snap->robot = robot;
+    snap->merged = robot;
+    snap->dirty = DirtyTiles(n, n, 256);
+    snap->dirty.markAll();
+    snap->trajectory = std::make_shared<const std::vector<TimedPose>>();
+    snap->map_updates = 1;
+
+    QElapsedTimer clock;
+    std::vector<double> pan_ms, live_ms;
+    double first_frame_ms = 0;
+    int frame = 0;
+    double last = 0;
+    std::mt19937 rng(1);
+    std::size_t updates = 1;
+    bool presented = false;
+
+    QObject::connect(&window, &QQuickWindow::frameSwapped, &app, [&] {
+        const double now = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+        if (frame == 0) {
+            first_frame_ms = now;
+        } else if (frame <= frames) {
+            (frame <= frames / 2 ? pan_ms : live_ms).push_back(now - last);
+        }
+        last = now;
+        ++frame;
+        if (frame > frames) {
+            QTimer::singleShot(0, &app, &QCoreApplication::quit);
+            return;
+        }
+        grid->panBy(7, 3 * std::sin(frame * 0.05));
+        if (frame > frames / 2 && frame % 5 == 0) {
+            // Live mapping: a new H with 3 changed tiles, as the robot sees new cells.
+            auto g2 = std::make_shared<OccupancyGrid>(*robot);
+            auto next = std::make_shared<MapSnapshot>(*snap);
+            next->dirty = DirtyTiles(n, n, 256);
+            for (int k = 0; k < 3; ++k) {
+                const int cx = static_cast<int>(rng() % n), cy = static_cast<int>(rng() % n);
+                g2->mutableData()[static_cast<std::size_t>(cy) * n + cx] = 100;
+                next->dirty.markCell({cx, cy});
+            }
+            next->robot = g2;
+            next->merged = g2;
+            next->map_updates = ++updates;
+            robot = g2;
+            snap = next;
+            session.presentSnapshot(next);
+        }
+    });
+
+    window.show();
+    clock.start();
+    session.presentSnapshot(snap);
+    presented = true;
+    grid->setViewScale(1.0);  // 1 px per cell: the whole 1280 x 800 view is busy with cells
+    app.exec();
+    (void)presented;
+
+    const Stats p = stats(pan_ms), l = stats(live_ms);
+    std::printf("tile grid, %d x %d cells, 1280 x 800 view, scene graph: %s\n", n, n,
+                window.rendererInterface()->graphicsApi() == QSGRendererInterface::Software
+                    ? "software"
+                    : "rhi");
+    std::printf("first frame (upload of %d tiles): %.1f ms\n", grid->tileUploads() > 0 ? 256 : 0,
+                first_frame_ms);
+    std::printf("panning:            %zu frames, mean %.2f ms, p50 %.2f, p95 %.2f, max %.2f ms\n",
+                pan_ms.size(), p.mean, p.p50, p.p95, p.max);
+    std::printf("panning + live map: %zu frames, mean %.2f ms, p50 %.2f, p95 %.2f, max %.2f ms\n",
+                live_ms.size(), l.mean, l.p50, l.p95, l.max);
+    std::printf("tile uploads: %d in all\n", grid->tileUploads());
+    return 0;
+}
