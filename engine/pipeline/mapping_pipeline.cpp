@@ -19,9 +19,22 @@ std::optional<MapUpdate> MappingPipeline::step() {
         return std::nullopt;
     }
     bool scanned = false;
+    if (m_resume) {
+        const double t = std::visit([](const auto& v) { return v.stamp; }, *r);
+        if (t < m_resume->stamp) {
+            m_stamp = t;  // before the saved session's end: already mapped
+            return std::nullopt;
+        }
+    }
     if (auto* scan = std::get_if<LaserScan>(&*r)) {
         m_stamp = scan->stamp;
-        m_mapper->addScan(*scan);
+        if (m_resume) {
+            if (!m_prior_trajectory.empty()) m_mapper->resetPose(m_prior_trajectory.back().pose);
+            m_mapper->addScan(*scan);
+            installPrior();
+        } else {
+            m_mapper->addScan(*scan);
+        }
         m_last_scan = std::move(*scan);
         ++m_scans;
         scanned = true;
@@ -35,6 +48,26 @@ std::optional<MapUpdate> MappingPipeline::step() {
     return std::nullopt;
 }
 
+void MappingPipeline::resumeFrom(OccupancyGrid prior, std::vector<TimedPose> trajectory,
+                                 double stamp) {
+    if (m_scans > 0) throw std::logic_error("MappingPipeline::resumeFrom after the first scan");
+    m_resume = Resume{std::move(prior), stamp};
+    m_prior_trajectory = std::move(trajectory);
+}
+
+void MappingPipeline::installPrior() {
+    // The saved map's known cells, thresholded as Table I does, go into every hypothesis.
+    Merger plain;
+    plain.setEdits(EditLayer(m_resume->prior.info().resolution));
+    const MergeResult m = plain.merge(m_resume->prior);
+    std::vector<std::size_t> known;
+    known.reserve(m.m.data().size());
+    for (std::size_t i = 0; i < m.m.data().size(); ++i)
+        if (m.m.data()[i] >= 0) known.push_back(i);
+    m_mapper->mapOver(m.m, known);
+    m_resume.reset();
+}
+
 MapUpdate MappingPipeline::publish() {
     m_last_publish = m_stamp;
     MapUpdate u;
@@ -44,7 +77,9 @@ MapUpdate MappingPipeline::publish() {
     u.robot = std::move(g);
     u.merged = std::make_shared<const OccupancyGrid>(std::move(mr.h));
     u.pose = m_mapper->pose();
-    u.trajectory = m_mapper->trajectory();
+    u.trajectory = m_prior_trajectory;
+    const std::vector<TimedPose> now = m_mapper->trajectory();
+    u.trajectory.insert(u.trajectory.end(), now.begin(), now.end());
     u.last_scan = m_last_scan;
     u.stamp = m_stamp;
     u.scans_processed = m_scans;

@@ -52,6 +52,11 @@ public:
         m_merger.applyChanges(c, resolution);
     }
     void resetPose(const Pose2D& p) { m_mapper->resetPose(p); }
+    // Resumes a saved session: readings before `stamp` are skipped unmapped; at the first scan
+    // from `stamp` on, the mapper starts at the trajectory's last pose and maps on over `prior`
+    // (its known cells enter every hypothesis's map). Published trajectories start with
+    // `trajectory`. Call before the first step().
+    void resumeFrom(OccupancyGrid prior, std::vector<TimedPose> trajectory, double stamp);
 
     const Merger& merger() const { return m_merger; }
     const Mapper& mapper() const { return *m_mapper; }
@@ -59,6 +64,8 @@ public:
     std::size_t scansProcessed() const { return m_scans; }
 
 private:
+    void installPrior();
+
     std::unique_ptr<SensorSource> m_source;
     std::unique_ptr<Mapper> m_mapper;
     PipelineConfig m_cfg;
@@ -69,6 +76,12 @@ private:
     std::size_t m_scans = 0;
     std::size_t m_publications = 0;
     LaserScan m_last_scan;
+    struct Resume {
+        OccupancyGrid prior;
+        double stamp = 0.0;
+    };
+    std::optional<Resume> m_resume;
+    std::vector<TimedPose> m_prior_trajectory;
 };
 
 }  // namespace augmap

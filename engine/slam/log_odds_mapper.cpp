@@ -47,7 +47,7 @@ void LogOddsMapper::ensureContains(double min_x, double min_y, double max_x, dou
 
 bool LogOddsMapper::addScan(const LaserScan& scan) {
     if (!m_have_odom) {
-        m_odom_to_map = Pose2D{}.compose(scan.odom.inverse());  // start at the map origin
+        m_odom_to_map = m_start_pose.compose(scan.odom.inverse());  // first scan at the start pose
         m_have_odom = true;
     }
     m_pose = m_odom_to_map.compose(scan.odom);
@@ -112,6 +112,8 @@ OccupancyGrid LogOddsMapper::map() const {
 
 void LogOddsMapper::mapOver(const OccupancyGrid& m, std::span<const std::size_t> edited) {
     const GridInfo& mi = m.info();
+    if (!edited.empty())
+        ensureContains(mi.origin_x, mi.origin_y, mi.maxX() - 1e-9, mi.maxY() - 1e-9);
     for (std::size_t idx : edited) {
         const CellIndex mc = mi.cellAt(idx);
         const CellIndex c = m_info.worldToCell(mi.cellCenterX(mc.x), mi.cellCenterY(mc.y));
@@ -125,7 +127,9 @@ void LogOddsMapper::mapOver(const OccupancyGrid& m, std::span<const std::size_t>
 }
 
 void LogOddsMapper::resetPose(const Pose2D& pose) {
-    // Keep following odometry from the corrected pose: map = correction (+) odom.
+    // Before the first scan this sets the start pose; afterwards odometry is followed from the
+    // corrected pose: map = correction (+) odom.
+    if (!m_have_odom) m_start_pose = pose;
     if (!m_trajectory.empty()) {
         const Pose2D odom_now = m_odom_to_map.inverse().compose(m_pose);
         m_odom_to_map = pose.compose(odom_now.inverse());

@@ -42,6 +42,7 @@ private:
     std::vector<float> m_logodds;  // 0 = unknown (never observed): tracked by m_seen
     std::vector<std::uint8_t> m_seen;
     Pose2D m_pose;
+    Pose2D m_start_pose;   // map pose of the first scan (the origin unless reset before it)
     Pose2D m_odom_to_map;  // map pose = m_odom_to_map (+) odom pose
     bool m_have_odom = false;
     std::vector<TimedPose> m_trajectory;

@@ -1,0 +1,100 @@
+// MappingPipeline: publication period, edits handed back as M, resuming a saved session.
+#include <QtTest>
+
+#include "pipeline/mapping_pipeline.h"
+#include "pipeline/source_spec.h"
+#include "test_data.h"
+
+using namespace augmap;
+
+namespace {
+std::unique_ptr<MappingPipeline> labPipeline(SourceSpec::MapperKind kind) {
+    SourceSpec spec;
+    spec.location = "lab";
+    spec.mapper = kind;
+    spec.particles = 6;
+    spec.scenario_dirs = {augmap::test::sourcePath("resources/scenarios")};
+    return makePipeline(spec);
+}
+}  // namespace
+
+class TstPipeline : public QObject {
+    Q_OBJECT
+private slots:
+    void publishesAtMostEveryHalfSecond() {
+        auto p = labPipeline(SourceSpec::MapperKind::Odometry);
+        std::vector<double> stamps;
+        while (stamps.size() < 10) {
+            if (auto u = p->step()) stamps.push_back(u->stamp);
+            QVERIFY(!p->finished());
+        }
+        for (std::size_t i = 1; i < stamps.size(); ++i)
+            QVERIFY(stamps[i] - stamps[i - 1] >= 0.5 - 1e-9);
+    }
+
+    void editsStayInForceAndEnterTheMapper() {
+        auto p = labPipeline(SourceSpec::MapperKind::Odometry);
+        std::optional<MapUpdate> u;
+        while (!u) u = p->step();
+        const GridInfo info = u->robot->info();
+        // A free cell near the robot, forced occupied.
+        const CellIndex c = info.worldToCell(u->pose.x + 0.5, u->pose.y);
+        EditLayer layer(info.resolution);
+        layer.set(info.toWorldCell(c), 100);
+        p->setEdits(layer);
+        const double wx = info.cellCenterX(c.x), wy = info.cellCenterY(c.y);
+        MapUpdate first = p->publish();
+        QCOMPARE(first.merged->valueAtWorld(wx, wy), std::int8_t(100));
+        int updates = 0;
+        while (updates < 100 && !p->finished())
+            if (auto next = p->step()) {
+                ++updates;
+                QCOMPARE(next->merged->valueAtWorld(wx, wy), std::int8_t(100));
+            }
+        QCOMPARE(updates, 100);
+        // The mapper itself was handed M: its own map holds the cell as occupied too, unless
+        // the robot has since seen through it many times.
+        QVERIFY(p->mapper().map().valueAtWorld(wx, wy) >= 0);
+    }
+
+    void resumeContinuesOverTheSavedMap() {
+        for (auto kind :
+             {SourceSpec::MapperKind::Odometry, SourceSpec::MapperKind::ParticleFilter}) {
+            auto first = labPipeline(kind);
+            std::optional<MapUpdate> last;
+            while (!last || last->stamp < 30.0) {
+                if (auto u = first->step()) last = std::move(u);
+            }
+            const OccupancyGrid saved = *last->robot;
+            const std::vector<TimedPose> traj = last->trajectory;
+            std::size_t occupied = 0;
+            for (auto v : saved.data()) occupied += v >= kOccupiedThreshold;
+            QVERIFY(occupied > 200);
+
+            auto resumed = labPipeline(kind);
+            resumed->resumeFrom(saved, traj, last->stamp);
+            std::optional<MapUpdate> u;
+            while (!u) u = resumed->step();
+            QVERIFY(u->stamp >= last->stamp);
+            QVERIFY(resumed->scansProcessed() <= 2);  // the first 30 s were skipped, not mapped
+            // The saved walls are in the resumed map, in place.
+            std::size_t kept = 0;
+            for (std::size_t i = 0; i < saved.data().size(); ++i) {
+                if (saved.data()[i] < kOccupiedThreshold) continue;
+                const CellIndex c = saved.info().cellAt(i);
+                kept += u->robot->valueAtWorld(saved.info().cellCenterX(c.x),
+                                               saved.info().cellCenterY(c.y)) >= kOccupiedThreshold;
+            }
+            QVERIFY2(kept >= occupied * 95 / 100,
+                     qPrintable(QString("%1 of %2").arg(kept).arg(occupied)));
+            // The trajectory goes on from the saved one.
+            QVERIFY(u->trajectory.size() > traj.size());
+            QCOMPARE(u->trajectory.front().stamp, traj.front().stamp);
+            const Pose2D a = traj.back().pose, b = u->trajectory[traj.size()].pose;
+            QVERIFY(std::hypot(a.x - b.x, a.y - b.y) < 0.5);
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TstPipeline)
+#include "tst_pipeline.moc"
