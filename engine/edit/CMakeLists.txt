@@ -1,0 +1,4 @@
+# Sources of engine/edit: operator tools and edit scripts.
+target_sources(augmap_engine PRIVATE
+    edit_tools.h edit_tools.cpp
+    edit_script.h edit_script.cpp)

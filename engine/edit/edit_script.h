@@ -1,0 +1,114 @@
+#pragma once
+
+#include <cstddef>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "core/pose2d.h"
+#include "edit/edit_tools.h"
+
+namespace augmap {
+
+class MappingPipeline;
+
+// A malformed or missing edit script: names the file, the action and the field at fault.
+class EditScriptError : public std::runtime_error {
+public:
+    // `field` is a JSON pointer such as "/actions/2/to" (empty for the whole file).
+    EditScriptError(std::string file, std::string field, const std::string& message);
+    const std::string& file() const { return m_file; }
+    const std::string& field() const { return m_field; }
+
+private:
+    std::string m_file;
+    std::string m_field;
+};
+
+// Edit scripts: operator actions for headless runs (JSON; metres, seconds, degrees):
+//   {"frame": "world" | "map",         default "world" (see below)
+//    "description": "...",             optional, ignored
+//    "actions": [
+//      {"t": 12.5, "tool": "line", "from": [x,y], "to": [x,y], "width": 0.1, "value": V},
+//      {"t": ..., "tool": "rect", "min": [x,y], "max": [x,y], "value": V, "filled": true},
+//      {"t": ..., "tool": "brush", "at": [x,y], "radius": 0.2, "value": V},
+//      {"t": ..., "tool": "erase", REGION},
+//      {"t": ..., "tool": "revert", REGION},
+//      {"t": ..., "tool": "tile", "at": [x,y], "value": "occupied" | "free"},
+//      {"t": ..., "tool": "pose", "pose": [x, y, theta_deg]}]}
+//   V is "occupied" (default), "free" or "none" (drops the edit); width defaults to one cell,
+//   filled to true. REGION is "min"/"max" (a rectangle), "polygon": [[x,y], ...] or
+//   "at"/"radius" (a disc). "tile" acts like the app's single-tile add / delete; "pose" is a
+//   pose correction (the filter re-seeds at that pose).
+// t is sensor time in seconds since the run's first laser scan. Coordinates are in the
+// simulated world's frame ("world"; for a recorded log, whose world frame is unknown, the map
+// frame) or in the mapper's map frame ("map": the robot's pose at the first scan at the origin).
+// Unknown keys are errors.
+
+enum class EditTool { Line, Rect, Brush, Erase, Revert, Tile, Pose };
+
+// One operator action of a script, in the script's frame.
+struct EditAction {
+    enum class Region { Rect, Polygon, Disc };
+    std::size_t index = 0;  // position in the file's "actions"
+    double t = 0.0;
+    EditTool tool = EditTool::Line;
+    int value = kEditOccupied;       // line / rect / brush / tile: 100, -100 or 0
+    Region region = Region::Rect;    // erase / revert
+    std::vector<WorldPoint> points;  // line: from, to; rect / region Rect: min, max; polygon
+    WorldPoint at;                   // brush, tile, region Disc
+    double radius = 0.0;             // brush, region Disc
+    double width = 0.0;              // line; 0: one cell
+    bool filled = true;              // rect
+    Pose2D pose;                     // pose (theta in radians)
+};
+
+struct EditScript {
+    std::string file;
+    bool map_frame = false;           // "frame": "map"
+    std::vector<EditAction> actions;  // sorted by t (stable: file order among equal times)
+};
+
+// Parses a script document; `file` names it in errors. Throws EditScriptError.
+EditScript parseEditScript(const nlohmann::json& doc, const std::string& file);
+// Reads and parses a script file. Throws EditScriptError (missing file, bad JSON, bad field).
+EditScript loadEditScript(const std::string& path);
+
+// The cell changes one (non-pose) action makes on robot map `robot` (G) given the edit layer
+// `current`; the action's geometry is carried into the map frame by `script_to_map`.
+std::vector<EditChange> actionChanges(const EditAction& action, const OccupancyGrid& robot,
+                                      const EditLayer& current, const Pose2D& script_to_map = {});
+
+// Plays a script into a pipeline: every action whose time has come is turned into EditChanges
+// against the latest G and applied with MappingPipeline::applyEditChanges (changes, never whole
+// arrays); pose actions call MappingPipeline::resetPose.
+class EditScriptPlayer {
+public:
+    // `script_to_map` carries script coordinates into the mapper's map frame.
+    explicit EditScriptPlayer(EditScript script, const Pose2D& script_to_map = {});
+    void setScriptToMap(const Pose2D& t) { m_to_map = t; }
+    const EditScript& script() const { return m_script; }
+    // Time of the next action to apply (+infinity when done).
+    double nextTime() const;
+    bool done() const { return m_next >= m_script.actions.size(); }
+    // Applies every action with t <= elapsed, using `robot` (the latest G) for the tools that
+    // look at it. Returns how many actions it applied.
+    std::size_t applyDue(MappingPipeline& pipeline, const OccupancyGrid& robot, double elapsed);
+    std::size_t actionsApplied() const { return m_next; }
+    // Distinct cells the script changed so far (the single-tile clicks the same edit takes).
+    std::size_t cellsChanged() const { return m_touched.size(); }
+    // The edit layer the script has built so far (what must be in force).
+    const EditLayer* layer() const { return m_layer ? &*m_layer : nullptr; }
+
+private:
+    EditScript m_script;
+    Pose2D m_to_map;
+    std::size_t m_next = 0;
+    std::optional<EditLayer> m_layer;
+    std::unordered_set<WorldCell, WorldCellHash> m_touched;
+};
+
+}  // namespace augmap

@@ -1,0 +1,256 @@
+#include "edit/edit_tools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+
+#include "grid/line_raster.h"
+
+namespace augmap {
+
+namespace {
+
+struct CellHash {
+    std::size_t operator()(const CellIndex& c) const noexcept {
+        return WorldCellHash{}(WorldCell{c.x, c.y});
+    }
+};
+
+// Appends cells not seen before, keeping the first-seen order.
+class CellSet {
+public:
+    void add(CellIndex c) {
+        if (m_seen.insert(c).second) m_cells.push_back(c);
+    }
+    std::vector<CellIndex> take() { return std::move(m_cells); }
+
+private:
+    std::unordered_set<CellIndex, CellHash> m_seen;
+    std::vector<CellIndex> m_cells;
+};
+
+void checkLayer(const GridInfo& info, const EditLayer& current) {
+    if (std::abs(info.resolution - current.resolution()) > 1e-12)
+        throw EditError("edit layer resolution differs from the map's");
+}
+
+void checkValue(int value) {
+    if (!isValidEdit(value))
+        throw EditError("edit value " + std::to_string(value) + " is not one of 0, 100, -100");
+}
+
+// Range of cell columns whose centres lie in [lo, hi] (lo <= hi) on one axis.
+std::pair<int, int> centreRange(double lo, double hi, double origin, double res) {
+    int a = static_cast<int>(std::ceil((lo - origin) / res - 0.5));
+    int b = static_cast<int>(std::floor((hi - origin) / res - 0.5));
+    if (a > b) a = b = static_cast<int>(std::floor((0.5 * (lo + hi) - origin) / res));
+    return {a, b};
+}
+
+double segmentDistance(double px, double py, WorldPoint a, WorldPoint b) {
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double len2 = dx * dx + dy * dy;
+    double t = len2 > 0.0 ? ((px - a.x) * dx + (py - a.y) * dy) / len2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    return std::hypot(px - (a.x + t * dx), py - (a.y + t * dy));
+}
+
+bool insidePolygon(double px, double py, std::span<const WorldPoint> poly) {
+    bool in = false;
+    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+        const WorldPoint& a = poly[i];
+        const WorldPoint& b = poly[j];
+        if ((a.y > py) != (b.y > py) && px < (b.x - a.x) * (py - a.y) / (b.y - a.y) + a.x) in = !in;
+    }
+    return in;
+}
+
+std::int8_t robotValue(const OccupancyGrid& robot, CellIndex c) {
+    return robot.info().contains(c) ? robot.at(c) : kUnknown;
+}
+
+// The app's single-tile tools. Add: 100 on a cell G does not hold occupied; on one it does, my
+// deletion is dropped. Delete: -100 on a cell G holds occupied; on any other, my addition is
+// dropped.
+std::vector<EditChange> tileChanges(const OccupancyGrid& robot, WorldPoint at,
+                                    const EditLayer& current, bool add) {
+    const GridInfo& info = robot.info();
+    checkLayer(info, current);
+    const CellIndex c = info.worldToCell(at.x, at.y);
+    if (!info.contains(c)) return {};
+    const WorldCell w = info.toWorldCell(c);
+    const std::int8_t u = current.get(w);
+    const bool occupied = robot.at(c) >= kOccupiedThreshold;
+    std::int8_t want = u;
+    if (add)
+        want = occupied ? (u == kEditFree ? kEditNone : u) : kEditOccupied;
+    else
+        want = occupied ? kEditFree : (u == kEditOccupied ? kEditNone : u);
+    if (want == u) return {};
+    return {{w, want}};
+}
+
+}  // namespace
+
+std::vector<CellIndex> cellsInDisc(const GridInfo& info, WorldPoint center, double radius) {
+    CellSet out;
+    out.add(info.worldToCell(center.x, center.y));
+    const double r = std::max(0.0, radius);
+    const auto [x0, x1] = centreRange(center.x - r, center.x + r, info.origin_x, info.resolution);
+    const auto [y0, y1] = centreRange(center.y - r, center.y + r, info.origin_y, info.resolution);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x)
+            if (std::hypot(info.cellCenterX(x) - center.x, info.cellCenterY(y) - center.y) <= r)
+                out.add({x, y});
+    return out.take();
+}
+
+std::vector<CellIndex> cellsOnLine(const GridInfo& info, WorldPoint a, WorldPoint b, double width) {
+    CellSet out;
+    const CellIndex ca = info.worldToCell(a.x, a.y);
+    const CellIndex cb = info.worldToCell(b.x, b.y);
+    std::vector<CellIndex> ray;
+    traceRay(ca, cb, ray);
+    for (const CellIndex& c : ray) out.add(c);
+    out.add(cb);
+    const double h = std::max(0.0, width) / 2.0;
+    const auto [x0, x1] =
+        centreRange(std::min(a.x, b.x) - h, std::max(a.x, b.x) + h, info.origin_x, info.resolution);
+    const auto [y0, y1] =
+        centreRange(std::min(a.y, b.y) - h, std::max(a.y, b.y) + h, info.origin_y, info.resolution);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x)
+            if (segmentDistance(info.cellCenterX(x), info.cellCenterY(y), a, b) <= h)
+                out.add({x, y});
+    return out.take();
+}
+
+std::vector<CellIndex> cellsInRect(const GridInfo& info, WorldPoint corner0, WorldPoint corner1,
+                                   bool filled) {
+    const auto [x0, x1] =
+        centreRange(std::min(corner0.x, corner1.x), std::max(corner0.x, corner1.x), info.origin_x,
+                    info.resolution);
+    const auto [y0, y1] =
+        centreRange(std::min(corner0.y, corner1.y), std::max(corner0.y, corner1.y), info.origin_y,
+                    info.resolution);
+    std::vector<CellIndex> out;
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x)
+            if (filled || x == x0 || x == x1 || y == y0 || y == y1) out.push_back({x, y});
+    return out;
+}
+
+std::vector<CellIndex> cellsInPolygon(const GridInfo& info, std::span<const WorldPoint> polygon) {
+    CellSet out;
+    for (const WorldPoint& p : polygon) out.add(info.worldToCell(p.x, p.y));
+    if (polygon.size() < 3) return out.take();
+    double lx = polygon[0].x, hx = lx, ly = polygon[0].y, hy = ly;
+    for (const WorldPoint& p : polygon) {
+        lx = std::min(lx, p.x);
+        hx = std::max(hx, p.x);
+        ly = std::min(ly, p.y);
+        hy = std::max(hy, p.y);
+    }
+    const auto [x0, x1] = centreRange(lx, hx, info.origin_x, info.resolution);
+    const auto [y0, y1] = centreRange(ly, hy, info.origin_y, info.resolution);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x)
+            if (insidePolygon(info.cellCenterX(x), info.cellCenterY(y), polygon)) out.add({x, y});
+    return out.take();
+}
+
+std::vector<EditChange> paintChanges(const GridInfo& info, std::span<const CellIndex> cells,
+                                     int value, const EditLayer& current) {
+    checkValue(value);
+    checkLayer(info, current);
+    std::vector<EditChange> out;
+    std::unordered_set<WorldCell, WorldCellHash> done;
+    for (const CellIndex& c : cells) {
+        const WorldCell w = info.toWorldCell(c);
+        if (!done.insert(w).second || current.get(w) == value) continue;
+        out.push_back({w, static_cast<std::int8_t>(value)});
+    }
+    return out;
+}
+
+std::vector<EditChange> brushChanges(const GridInfo& info, WorldPoint center, double radius,
+                                     int value, const EditLayer& current) {
+    return paintChanges(info, cellsInDisc(info, center, radius), value, current);
+}
+
+std::vector<EditChange> lineChanges(const GridInfo& info, WorldPoint p0, WorldPoint p1,
+                                    double width, int value, const EditLayer& current) {
+    return paintChanges(info, cellsOnLine(info, p0, p1, width), value, current);
+}
+
+std::vector<EditChange> rectangleChanges(const GridInfo& info, WorldPoint corner0,
+                                         WorldPoint corner1, int value, bool filled,
+                                         const EditLayer& current) {
+    return paintChanges(info, cellsInRect(info, corner0, corner1, filled), value, current);
+}
+
+std::vector<EditChange> eraseChanges(const OccupancyGrid& robot, std::span<const CellIndex> cells,
+                                     const EditLayer& current) {
+    const GridInfo& info = robot.info();
+    checkLayer(info, current);
+    std::vector<EditChange> out;
+    std::unordered_set<WorldCell, WorldCellHash> done;
+    for (const CellIndex& c : cells) {
+        const WorldCell w = info.toWorldCell(c);
+        if (!done.insert(w).second) continue;
+        const bool occupied = robotValue(robot, c) >= kOccupiedThreshold;
+        const std::int8_t u = current.get(w);
+        if (occupied && u != kEditFree)
+            out.push_back({w, kEditFree});
+        else if (!occupied && u == kEditOccupied)
+            out.push_back({w, kEditNone});
+    }
+    return out;
+}
+
+std::vector<EditChange> erasePolygonChanges(const OccupancyGrid& robot,
+                                            std::span<const WorldPoint> polygon,
+                                            const EditLayer& current) {
+    return eraseChanges(robot, cellsInPolygon(robot.info(), polygon), current);
+}
+
+std::vector<EditChange> eraseRectChanges(const OccupancyGrid& robot, WorldPoint corner0,
+                                         WorldPoint corner1, const EditLayer& current) {
+    return eraseChanges(robot, cellsInRect(robot.info(), corner0, corner1), current);
+}
+
+std::vector<EditChange> revertPolygonChanges(const GridInfo& info,
+                                             std::span<const WorldPoint> polygon,
+                                             const EditLayer& current) {
+    return paintChanges(info, cellsInPolygon(info, polygon), kEditNone, current);
+}
+
+std::vector<EditChange> revertRectChanges(const GridInfo& info, WorldPoint corner0,
+                                          WorldPoint corner1, const EditLayer& current) {
+    return paintChanges(info, cellsInRect(info, corner0, corner1), kEditNone, current);
+}
+
+std::vector<EditChange> revertBrushChanges(const GridInfo& info, WorldPoint center, double radius,
+                                           const EditLayer& current) {
+    return paintChanges(info, cellsInDisc(info, center, radius), kEditNone, current);
+}
+
+std::vector<EditChange> tileAddChanges(const OccupancyGrid& robot, WorldPoint at,
+                                       const EditLayer& current) {
+    return tileChanges(robot, at, current, true);
+}
+
+std::vector<EditChange> tileDeleteChanges(const OccupancyGrid& robot, WorldPoint at,
+                                          const EditLayer& current) {
+    return tileChanges(robot, at, current, false);
+}
+
+std::vector<EditChange> undoChanges(std::span<const EditChange> changes, const EditLayer& before) {
+    std::vector<EditChange> out;
+    std::unordered_set<WorldCell, WorldCellHash> done;
+    for (const EditChange& c : changes)
+        if (done.insert(c.cell).second) out.push_back({c.cell, before.get(c.cell)});
+    return out;
+}
+
+}  // namespace augmap
