@@ -16,8 +16,11 @@ constexpr const char* kUsage =
     "      Table I on nav_msgs/OccupancyGrid messages in rosbridge JSON.\n"
     "  augmap-cli run (--scenario NAME|FILE | --log PATH) [--out DIR] [--particles N] [--seed S]\n"
     "                 [--threads T] [--mapper rbpf|odometry] [--param NAME=VALUE]... [--quiet]\n"
+    "                 [--edits SCRIPT.json]\n"
     "      Maps a simulated scenario or a CARMEN log headless; writes DIR/map.yaml, map.pgm,\n"
-    "      trajectory.txt and metrics.json.\n"
+    "      trajectory.txt, metrics.json, robot.png and edited.png. --edits plays an edit\n"
+    "      script (operator actions at sensor times); scenarios report accuracy against\n"
+    "      their ground truth.\n"
     "  augmap-cli params      lists the mapper parameters and their defaults\n"
     "  augmap-cli --version\n"
     "exit codes: 0 success, 1 runtime failure, 2 bad input or usage\n";

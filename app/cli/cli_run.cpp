@@ -12,11 +12,15 @@
 
 #include "cli_args.h"
 #include "core/process_stats.h"
+#include "edit/edit_script.h"
+#include "eval/map_accuracy.h"
 #include "io/atomic_file.h"
+#include "io/map_picture.h"
 #include "io/map_yaml.h"
 #include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
 #include "slam/gmapping_params.h"
+#include "sources/simulator_source.h"
 
 namespace augmap::cli {
 namespace {
@@ -85,6 +89,41 @@ std::string trajectoryText(const std::vector<TimedPose>& traj) {
     return out.str();
 }
 
+// M for navigation: G merged with the edits in force now (Table I).
+OccupancyGrid navigationMap(const OccupancyGrid& g, const Merger& merger) {
+    Merger nav;
+    nav.setEdits(merger.edits() ? *merger.edits() : EditLayer(g.info().resolution));
+    return nav.merge(g).m;
+}
+
+nlohmann::json accuracyJson(const MapAccuracy& a) {
+    return {{"precision", a.precision},
+            {"recall", a.recall},
+            {"f1", a.f1},
+            {"free_agreement", a.free_agreement},
+            {"predicted_occupied", a.predicted_occupied},
+            {"true_positives", a.true_positives},
+            {"gt_occupied_seen", a.gt_occupied_seen},
+            {"gt_recalled", a.gt_recalled},
+            {"seen_cells", a.seen_cells}};
+}
+
+// True if every cell of `wanted` shows its edit in the shown map h (in g's geometry): 100 as
+// occupied, -100 as operator-freed (or, where g is unknown, as not occupied).
+bool editsInForce(const EditLayer& wanted, const EditLayer* held, const OccupancyGrid& g,
+                  const OccupancyGrid& h) {
+    for (const auto& [w, v] : wanted.cells()) {
+        if (!held || held->get(w) != v) return false;
+        const CellIndex c = g.info().fromWorldCell(w);
+        if (!g.info().contains(c)) return false;
+        const std::int8_t shown = h.at(c);
+        if (v == kEditOccupied ? shown != 100
+                               : !(shown == kEditFree || (g.at(c) < 0 && shown == 0)))
+            return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 int runParams() {
@@ -94,9 +133,10 @@ int runParams() {
 }
 
 int runRun(int argc, char** argv) {
-    const Args args(argc, argv, 2,
-                    {"scenario", "log", "out", "particles", "seed", "threads", "mapper", "param"},
-                    {"quiet"});
+    const Args args(
+        argc, argv, 2,
+        {"scenario", "log", "out", "particles", "seed", "threads", "mapper", "param", "edits"},
+        {"quiet"});
     SourceSpec spec;
     if (args.has("scenario") == args.has("log"))
         throw UsageError("give exactly one of --scenario or --log");
@@ -143,6 +183,8 @@ int runRun(int argc, char** argv) {
     spec.scenario_dirs = defaultScenarioDirs(executableDir());
     const fs::path out_dir = args.value("out").value_or("augmap-out");
     const bool quiet = args.has("quiet");
+    std::optional<EditScriptPlayer> player;
+    if (auto file = args.value("edits")) player.emplace(loadEditScript(*file));  // throws
 
     const auto wall0 = std::chrono::steady_clock::now();
     const double cpu0 = processCpuSeconds();
@@ -151,14 +193,55 @@ int runRun(int argc, char** argv) {
         std::fprintf(stderr, "mapping %s with %s\n", pipeline->source().description().c_str(),
                      pipeline->mapper().name().c_str());
 
+    const auto* sim = dynamic_cast<const SimulatorSource*>(&pipeline->source());
+    double eval_seconds = 0.0;  // time spent scoring maps, not mapping
+    const auto score = [&](const OccupancyGrid& m) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const MapAccuracy a = computeMapAccuracy(m, sim->groundTruth(), *mapFrameInWorld(*sim));
+        eval_seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return a;
+    };
+    std::optional<MapAccuracy> before_edits, after_edits;
+    std::size_t last_edit_publication = 0;
+    GridInfo map_after_edits;
+    bool frame_known = false;
+
     Progress progress(!quiet);
     std::size_t warned = 0;
     double first_stamp = std::numeric_limits<double>::quiet_NaN();
     std::optional<MapUpdate> last;
     while (!pipeline->finished()) {
-        if (auto u = pipeline->step()) last = std::move(u);
-        if (std::isnan(first_stamp) && pipeline->scansProcessed() > 0)
-            first_stamp = pipeline->stamp();
+        const std::size_t scans_before = pipeline->scansProcessed();
+        std::optional<MapUpdate> u = pipeline->step();
+        const bool scanned = pipeline->scansProcessed() > scans_before;
+        if (std::isnan(first_stamp) && scanned) first_stamp = pipeline->stamp();
+        if (scanned && player && !player->done()) {
+            if (!frame_known) {
+                // Script coordinates in the simulated world go into the map frame, which puts
+                // the robot's pose at the first scan at the origin.
+                if (sim && !player->script().map_frame)
+                    player->setScriptToMap(mapFrameInWorld(*sim)->inverse());
+                frame_known = true;
+            }
+            const double elapsed = pipeline->stamp() - first_stamp;
+            const EditAction* next = player->nextAction();
+            // Map edits wait for a publication (they look at the latest G); pose corrections
+            // land on the scan they were meant for.
+            if (elapsed >= next->t && (u || next->tool == EditTool::Pose)) {
+                const MapUpdate& latest = u ? *u : *last;
+                if (sim && !before_edits)
+                    before_edits = score(navigationMap(*latest.robot, pipeline->merger()));
+                if (player->applyDue(*pipeline, u ? u->robot.get() : nullptr, elapsed) > 0) {
+                    u = pipeline->publish();  // the edits take effect now, as after "Send map"
+                    last_edit_publication = u->map_updates;
+                    map_after_edits = u->robot->info();
+                    if (sim && player->done())
+                        after_edits = score(navigationMap(*u->robot, pipeline->merger()));
+                }
+            }
+        }
+        if (u) last = std::move(u);
         const auto& w = pipeline->source().warnings();
         for (; warned < w.size(); ++warned) {
             if (!quiet) std::fprintf(stderr, "\n");
@@ -219,9 +302,37 @@ int runRun(int argc, char** argv) {
     };
     const double sensor = metrics["sensor_seconds"].get<double>();
     metrics["realtime_factor"] = wall > 0 ? sensor / wall : 0.0;
+    if (sim) {
+        const auto t0 = std::chrono::steady_clock::now();
+        nlohmann::json acc = nlohmann::json::object();
+        acc["end"] =
+            accuracyJson(computeMapAccuracy(merged.m, sim->groundTruth(), *mapFrameInWorld(*sim)));
+        if (before_edits) acc["before_edits"] = accuracyJson(*before_edits);
+        if (after_edits) acc["after_edits"] = accuracyJson(*after_edits);
+        metrics["accuracy"] = std::move(acc);
+        eval_seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    metrics["evaluation_seconds"] = eval_seconds;
+    if (player) {
+        const EditLayer none(final_update.robot->info().resolution);
+        metrics["edits_file"] = player->script().file;
+        metrics["actions"] = player->actionsApplied();
+        metrics["actions_in_script"] = player->script().actions.size();
+        metrics["tile_clicks_equivalent"] = player->tileClicks();
+        metrics["cells_changed"] = player->cellsChanged();
+        metrics["edited_cells_at_end"] = player->layer() ? player->layer()->size() : 0;
+        metrics["edits_in_force_at_end"] =
+            editsInForce(player->layer() ? *player->layer() : none, pipeline->merger().edits(),
+                         *final_update.robot, *final_update.merged);
+        metrics["edits_checked_after_updates"] = final_update.map_updates - last_edit_publication;
+    }
 
     try {
         saveMap(merged.m, out_dir / "map.yaml");
+        const int ppc = merged.m.width() <= 1000 && merged.m.height() <= 1000 ? 2 : 1;
+        writeMapPicture(*final_update.robot, out_dir / "robot.png", nullptr, ppc);
+        writeMapPicture(merged.m, out_dir / "edited.png", pipeline->merger().edits(), ppc);
         writeFileAtomic(out_dir / "trajectory.txt", trajectoryText(traj));
         writeFileAtomic(out_dir / "metrics.json", metrics.dump(2) + "\n");
     } catch (const IoError& e) {
@@ -231,10 +342,25 @@ int runRun(int argc, char** argv) {
         stderr,
         "%zu scans (%d integrated) in %.2f s wall, %.2f s CPU (%.1fx real time), peak RSS %.0f "
         "MiB\n"
-        "skipped %zu malformed lines\nwrote %s/{map.yaml,map.pgm,trajectory.txt,metrics.json}\n",
+        "skipped %zu malformed lines\n"
+        "wrote %s/{map.yaml,map.pgm,trajectory.txt,metrics.json,robot.png,edited.png}\n",
         pipeline->scansProcessed(), final_update.health.map_updates, wall, cpu,
         metrics["realtime_factor"].get<double>(), processPeakRssMiB(),
         pipeline->source().skippedLines(), out_dir.string().c_str());
+    if (metrics.contains("accuracy")) {
+        for (const char* k : {"before_edits", "after_edits", "end"}) {
+            if (!metrics["accuracy"].contains(k)) continue;
+            const auto& a = metrics["accuracy"][k];
+            std::fprintf(stderr, "accuracy %-12s P %.4f  R %.4f  F1 %.4f  free %.4f\n", k,
+                         a["precision"].get<double>(), a["recall"].get<double>(),
+                         a["f1"].get<double>(), a["free_agreement"].get<double>());
+        }
+    }
+    if (player)
+        std::fprintf(
+            stderr, "%zu actions (%zu cells changed, %zu tile clicks), edits in force at end: %s\n",
+            player->actionsApplied(), player->cellsChanged(), player->tileClicks(),
+            metrics["edits_in_force_at_end"].get<bool>() ? "yes" : "no");
     return 0;
 }
 

@@ -94,12 +94,20 @@ public:
     // Time of the next action to apply (+infinity when done).
     double nextTime() const;
     bool done() const { return m_next >= m_script.actions.size(); }
+    // The next action to apply, nullptr when done.
+    const EditAction* nextAction() const { return done() ? nullptr : &m_script.actions[m_next]; }
     // Applies every action with t <= elapsed, using `robot` (the latest G) for the tools that
-    // look at it. Returns how many actions it applied.
-    std::size_t applyDue(MappingPipeline& pipeline, const OccupancyGrid& robot, double elapsed);
+    // look at it. With robot == nullptr (a scan between publications) only pose actions are
+    // applied, so a pose correction lands on the scan it was meant for; it stops at the first
+    // due map edit. Returns how many actions it applied.
+    std::size_t applyDue(MappingPipeline& pipeline, const OccupancyGrid* robot, double elapsed);
     std::size_t actionsApplied() const { return m_next; }
-    // Distinct cells the script changed so far (the single-tile clicks the same edit takes).
+    // Distinct cells whose edit the script changed so far.
     std::size_t cellsChanged() const { return m_touched.size(); }
+    // Distinct cells where a change turned the map handed to navigation (M) from occupied to
+    // not occupied or back, judged on G at the time: the single-tile clicks the same fix takes
+    // (painting an already free cell free, or a wall cell occupied, needs no click).
+    std::size_t tileClicks() const { return m_clicks.size(); }
     // The edit layer the script has built so far (what must be in force).
     const EditLayer* layer() const { return m_layer ? &*m_layer : nullptr; }
 
@@ -109,6 +117,7 @@ private:
     std::size_t m_next = 0;
     std::optional<EditLayer> m_layer;
     std::unordered_set<WorldCell, WorldCellHash> m_touched;
+    std::unordered_set<WorldCell, WorldCellHash> m_clicks;
 };
 
 }  // namespace augmap
