@@ -2,12 +2,44 @@
 
 #include <QCoreApplication>
 
+#include <QStandardPaths>
+
+#include "io/atomic_file.h"
+#include "io/map_picture.h"
+#include "io/map_yaml.h"
+#include "io/session.h"
 #include "mapper_worker.h"
 #include "sim/scenario.h"
 
 namespace augmap {
 
-SessionController::SessionController(QObject* parent) : QObject(parent), m_edits(this) {
+namespace {
+
+QString toLocalPath(const QString& pathOrUrl) {
+    const QUrl url(pathOrUrl);
+    return url.isLocalFile() ? url.toLocalFile() : pathOrUrl;
+}
+
+std::filesystem::path fsPath(const QString& pathOrUrl) {
+    return toLocalPath(pathOrUrl).toStdString();
+}
+
+std::filesystem::path defaultStateDir() {
+    const QByteArray env = qgetenv("AUGMAP_STATE_DIR");
+    if (!env.isEmpty()) return env.toStdString();
+    return QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation).toStdString();
+}
+
+nlohmann::json cellsToJson(const EditLayer& layer) {
+    nlohmann::json cells = nlohmann::json::array();
+    for (const auto& [w, v] : layer.cells()) cells.push_back({w.x, w.y, v});
+    return cells;
+}
+
+}  // namespace
+
+SessionController::SessionController(QObject* parent)
+    : QObject(parent), m_edits(this), m_keepout(this), m_state_dir(defaultStateDir()) {
     qRegisterMetaType<MapSnapshotPtr>();
     qRegisterMetaType<EditLayerPtr>();
     qRegisterMetaType<EditChangesPtr>();
@@ -53,15 +85,115 @@ SessionController::SessionController(QObject* parent) : QObject(parent), m_edits
         if (m_auto_sync && m_edits.pendingCount() > 0 && !m_sync_timer.isActive())
             m_sync_timer.start();
     });
+    checkJournal();
 }
 
 SessionController::~SessionController() {
     m_thread.quit();
     m_thread.wait();
+    // A clean end with every sent edit saved: the journal has nothing left to protect.
+    if (m_journal && !m_unsaved) {
+        const std::filesystem::path p = m_journal->path();
+        m_journal.reset();
+        std::error_code ec;
+        std::filesystem::remove(p, ec);
+        std::filesystem::remove(journalSourcePath(), ec);
+    }
+}
+
+void SessionController::setError(const QString& message) {
+    m_last_error = message;
+    emit errorOccurred(message);
+}
+
+void SessionController::checkJournal() {
+    m_recoverable = 0;
+    m_recoverable_source.clear();
+    std::error_code ec;
+    if (!std::filesystem::exists(journalPath(), ec)) return;
+    try {
+        const JournalReplay replay = EditJournal::replay(journalPath());
+        EditLayer layer(replay.resolution > 0 ? replay.resolution : 0.05);
+        replay.applyTo(layer);
+        m_recoverable = static_cast<int>(layer.size());
+        const nlohmann::json src = nlohmann::json::parse(readFileBytes(journalSourcePath()));
+        m_recoverable_source = QString::fromStdString(src.value("location", std::string("?")));
+    } catch (const std::exception& e) {
+        if (m_recoverable == 0)
+            m_recoverable_source.clear();
+        else
+            m_recoverable_source =
+                QStringLiteral("(unknown source: %1)").arg(QString::fromUtf8(e.what()));
+    }
+    emit recoveryChanged();
+}
+
+void SessionController::discardJournal() {
+    std::error_code ec;
+    std::filesystem::rename(journalPath(), journalPath().string() + ".1", ec);
+    std::filesystem::remove(journalSourcePath(), ec);
+    m_recoverable = 0;
+    m_recoverable_source.clear();
+    emit recoveryChanged();
+}
+
+bool SessionController::restoreJournal() {
+    try {
+        const JournalReplay replay = EditJournal::replay(journalPath());
+        SourceSpec spec = m_spec;
+        sourceSpecFromJson(nlohmann::json::parse(readFileBytes(journalSourcePath())), spec);
+        EditLayer layer(replay.resolution);
+        replay.applyTo(layer);
+        m_recoverable = 0;
+        emit recoveryChanged();
+        m_journal.emplace(journalPath(), replay.resolution);  // go on appending to it
+        start(std::move(spec));
+        m_edits.reset(replay.resolution);
+        std::vector<EditChange> changes;
+        for (const auto& [w, v] : layer.cells()) changes.push_back({w, v});
+        m_edits.applyChanges(changes);
+        sendMap();
+        emit notice(tr("Restored %1 edits from the journal").arg(changes.size()));
+        return true;
+    } catch (const std::exception& e) {
+        setError(
+            tr("Cannot restore the journal %1: %2")
+                .arg(QString::fromStdString(journalPath().string()), QString::fromUtf8(e.what())));
+        return false;
+    }
+}
+
+bool SessionController::journal(const std::vector<EditChange>& changes) {
+    if (changes.empty()) return true;
+    try {
+        if (!m_journal) {
+            std::error_code ec;
+            std::filesystem::create_directories(m_state_dir, ec);
+            std::filesystem::remove(journalPath(), ec);  // a new run's journal
+            m_journal.emplace(journalPath(), m_edits.layer().resolution());
+        }
+        m_journal->append(sensorTime(), changes);
+        m_unsaved = true;
+        return true;
+    } catch (const std::exception& e) {
+        setError(tr("Edit journal not written (a crash could lose these edits): %1")
+                     .arg(QString::fromUtf8(e.what())));
+        return false;
+    }
 }
 
 void SessionController::start(SourceSpec spec) {
     if (spec.scenario_dirs.empty()) spec.scenario_dirs = m_spec.scenario_dirs;
+    if (m_recoverable > 0) discardJournal();  // kept aside as <journal>.1, never overwritten
+    if (!m_journal || m_journal->recovered().records.empty()) m_journal.reset();
+    m_unsaved = false;
+    try {
+        std::error_code ec;
+        std::filesystem::create_directories(m_state_dir, ec);
+        writeFileAtomic(journalSourcePath(), sourceSpecToJson(spec).dump());
+    } catch (const std::exception& e) {
+        setError(tr("Crash journal disabled: %1").arg(QString::fromUtf8(e.what())));
+    }
     m_spec = std::move(spec);
     m_spec.run_id = ++m_run_id;
     m_latest.reset();
@@ -152,8 +284,10 @@ void SessionController::onSnapshot(MapSnapshotPtr s) {
     if (s->run_id != m_run_id) return;  // still in the queue from a run that was replaced
     const bool first = !m_latest || !m_view;
     m_latest = std::move(s);
-    if (first && !m_edits.count() && m_latest->merged)
+    if (first && !m_edits.count() && m_latest->merged) {
         m_edits.reset(m_latest->merged->info().resolution);
+        if (!m_keepout.count()) m_keepout.reset(m_latest->merged->info().resolution);
+    }
     emit latestChanged();
     if (m_live || first)
         acquireMap();
@@ -168,10 +302,9 @@ void SessionController::presentSnapshot(MapSnapshotPtr s) {
 }
 
 void SessionController::onFailed(const QString& message) {
-    m_last_error = message;
     m_running = false;
     emit stateChanged();
-    emit errorOccurred(message);
+    setError(message);
 }
 
 void SessionController::acquireMap() {
@@ -182,6 +315,8 @@ void SessionController::acquireMap() {
 
 void SessionController::sendMap() {
     m_sync_timer.stop();
+    const EditLayer before = m_sent_layer ? *m_sent_layer : EditLayer(m_edits.layer().resolution());
+    journal(m_edits.layer().diffFrom(before));
     m_sent_layer = m_edits.takeSnapshot();
     m_last_sent = static_cast<int>(m_sent_layer->size());
     emit editsOut(m_sent_layer, m_edits.revision());
@@ -192,12 +327,172 @@ void SessionController::syncPending() {
     if (m_edits.pendingCount() == 0) return;
     EditChangesPtr changes = m_edits.takePendingChanges();
     if (changes->empty()) return;
+    journal(*changes);
     m_last_sent = static_cast<int>(changes->size());
     EditLayer sent = m_sent_layer ? *m_sent_layer : EditLayer(m_edits.layer().resolution());
     for (const EditChange& c : *changes) sent.apply(c);
     m_sent_layer = std::make_shared<const EditLayer>(std::move(sent));
     emit editChangesOut(changes, m_edits.layer().resolution(), m_edits.revision());
     emit editsSent(m_last_sent);
+}
+
+bool SessionController::requireMap(const char* what) {
+    if (m_latest) return true;
+    setError(tr("Nothing to %1 yet: no map has arrived").arg(QLatin1String(what)));
+    return false;
+}
+
+MergeResult SessionController::currentMerge() const {
+    Merger merger;  // the operator's whole edit layer, sent or not: what they see
+    merger.setEdits(m_edits.layer());
+    return merger.merge(*m_latest->robot);
+}
+
+bool SessionController::saveSession(const QString& pathOrUrl) {
+    if (!requireMap("save")) return false;
+    const std::filesystem::path file = fsPath(pathOrUrl);
+    try {
+        Session s;
+        s.robot_map = *m_latest->robot;
+        s.edits = m_edits.layer();
+        s.trajectory = *m_latest->trajectory;
+        s.settings = {{"source", sourceSpecToJson(m_spec)},
+                      {"stamp", m_latest->stamp},
+                      {"keepout", cellsToJson(m_keepout.layer())}};
+        augmap::saveSession(file, s);
+        if (m_journal) m_journal->rotate();
+        m_unsaved = false;
+        m_session_file = QString::fromStdString(file.string());
+        emit stateChanged();
+        emit notice(tr("Saved session %1").arg(m_session_file));
+        return true;
+    } catch (const std::exception& e) {
+        setError(QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+bool SessionController::openSession(const QString& pathOrUrl) {
+    const std::filesystem::path file = fsPath(pathOrUrl);
+    Session s;
+    SourceSpec spec = m_spec;
+    EditLayer keepout(0.05);
+    double stamp = 0.0;
+    try {
+        s = loadSession(file);  // nothing below changes unless the whole file is good
+        if (!s.settings.contains("source"))
+            throw IoError(file, "settings.source is missing: the session does not say what to map");
+        sourceSpecFromJson(s.settings.at("source"), spec);
+        stamp = s.settings.value("stamp", s.trajectory.empty() ? 0.0 : s.trajectory.back().stamp);
+        keepout = EditLayer(s.robot_map.info().resolution);
+        for (const auto& c : s.settings.value("keepout", nlohmann::json::array()))
+            keepout.set({c.at(0).get<std::int64_t>(), c.at(1).get<std::int64_t>()},
+                        c.at(2).get<int>());
+    } catch (const std::exception& e) {
+        setError(QString::fromUtf8(e.what()));
+        return false;
+    }
+    auto resume = std::make_shared<ResumeState>();
+    resume->robot_map = s.robot_map;
+    resume->trajectory = s.trajectory;
+    resume->stamp = stamp;
+    spec.resume = resume;
+    start(spec);
+    const double res = s.robot_map.info().resolution;
+    m_edits.reset(res);
+    m_keepout.reset(res);
+    std::vector<EditChange> changes;
+    for (const auto& [w, v] : s.edits.cells()) changes.push_back({w, v});
+    m_edits.applyChanges(changes);
+    changes.clear();
+    for (const auto& [w, v] : keepout.cells()) changes.push_back({w, v});
+    m_keepout.applyChanges(changes);
+    // Show the saved map at once; mapping resumes from where it ended.
+    auto snap = std::make_shared<MapSnapshot>();
+    Merger merger;
+    merger.setEdits(s.edits);
+    snap->robot = std::make_shared<const OccupancyGrid>(s.robot_map);
+    snap->merged = std::make_shared<const OccupancyGrid>(merger.merge(s.robot_map).h);
+    snap->dirty = DirtyTiles(s.robot_map.width(), s.robot_map.height(), 256);
+    snap->dirty.markAll();
+    snap->trajectory = std::make_shared<const std::vector<TimedPose>>(s.trajectory);
+    if (!s.trajectory.empty()) snap->pose = s.trajectory.back().pose;
+    snap->stamp = stamp;
+    presentSnapshot(snap);
+    sendMap();
+    m_unsaved = false;
+    m_session_file = QString::fromStdString(file.string());
+    emit stateChanged();
+    return true;
+}
+
+namespace {
+void saveMapOrThrow(const OccupancyGrid& g, const std::filesystem::path& yaml) {
+    MapSaveOptions o;
+    o.trinary_free_max = kOccupiedThreshold - 1;  // augmap's rule: occupied iff >= 60
+    o.trinary_occupied_min = kOccupiedThreshold;
+    saveMap(g, yaml, o);
+}
+}  // namespace
+
+bool SessionController::exportMergedMap(const QString& pathOrUrl) {
+    if (!requireMap("export")) return false;
+    try {
+        saveMapOrThrow(currentMerge().m, fsPath(pathOrUrl));
+        return true;
+    } catch (const std::exception& e) {
+        setError(QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+bool SessionController::exportRobotMap(const QString& pathOrUrl) {
+    if (!requireMap("export")) return false;
+    try {
+        saveMapOrThrow(*m_latest->robot, fsPath(pathOrUrl));
+        return true;
+    } catch (const std::exception& e) {
+        setError(QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+bool SessionController::exportEditLayer(const QString& pathOrUrl) {
+    if (!requireMap("export")) return false;
+    try {
+        OccupancyGrid u = m_edits.layer().toGrid(m_latest->robot->info());
+        for (auto& v : u.mutableData())
+            v = v == kEditOccupied ? 100 : v == kEditFree ? 0 : kUnknown;
+        saveMapOrThrow(u, fsPath(pathOrUrl));
+        return true;
+    } catch (const std::exception& e) {
+        setError(QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+bool SessionController::exportKeepoutMask(const QString& pathOrUrl) {
+    if (!requireMap("export")) return false;
+    try {
+        OccupancyGrid k = m_keepout.layer().toGrid(m_latest->robot->info());
+        for (auto& v : k.mutableData()) v = v == kEditOccupied ? 100 : 0;
+        saveMapOrThrow(k, fsPath(pathOrUrl));
+        return true;
+    } catch (const std::exception& e) {
+        setError(QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+bool SessionController::exportMapPicture(const QString& pathOrUrl) {
+    if (!requireMap("export")) return false;
+    try {
+        writeMapPicture(currentMerge().h, fsPath(pathOrUrl), &m_edits.layer());
+        return true;
+    } catch (const std::exception& e) {
+        setError(QString::fromUtf8(e.what()));
+        return false;
+    }
 }
 
 void SessionController::correctPose(double x, double y, double theta) {

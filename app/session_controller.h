@@ -7,8 +7,13 @@
 #include <QTimer>
 #include <QUrl>
 
+#include <filesystem>
+#include <optional>
+
 #include "edit_layer_model.h"
+#include "io/edit_journal.h"
 #include "map_snapshot.h"
+#include "merge/merger.h"
 
 namespace augmap {
 
@@ -44,12 +49,27 @@ class SessionController : public QObject {
     Q_PROPERTY(quint64 acknowledgedRevision READ acknowledgedRevision NOTIFY editsAcknowledged)
     Q_PROPERTY(int lastSentCount READ lastSentCount NOTIFY editsSent)
     Q_PROPERTY(QStringList scenarios READ scenarios CONSTANT)
+    Q_PROPERTY(augmap::EditLayerModel* keepoutLayer READ keepoutLayer CONSTANT)
+    // Where the crash journal lives ($AUGMAP_STATE_DIR, else the user's app data folder).
+    Q_PROPERTY(QString stateDir READ stateDir CONSTANT)
+    // Edits acknowledged in a run that did not end cleanly, ready to restore.
+    Q_PROPERTY(int recoverableEdits READ recoverableEdits NOTIFY recoveryChanged)
+    Q_PROPERTY(QString recoverableSource READ recoverableSource NOTIFY recoveryChanged)
+    // Sent edits not yet saved in a session file.
+    Q_PROPERTY(bool unsavedEdits READ unsavedEdits NOTIFY stateChanged)
+    Q_PROPERTY(QString sessionFile READ sessionFile NOTIFY stateChanged)
 
 public:
     explicit SessionController(QObject* parent = nullptr);
     ~SessionController() override;
 
     EditLayerModel* editLayer() { return &m_edits; }
+    EditLayerModel* keepoutLayer() { return &m_keepout; }
+    QString stateDir() const { return QString::fromStdString(m_state_dir.string()); }
+    int recoverableEdits() const { return m_recoverable; }
+    QString recoverableSource() const { return m_recoverable_source; }
+    bool unsavedEdits() const { return m_unsaved; }
+    QString sessionFile() const { return m_session_file; }
     bool running() const { return m_running; }
     bool paused() const { return m_paused; }
     void setPaused(bool p);
@@ -104,6 +124,24 @@ public:
     Q_INVOKABLE void sendMap();
     // Operator pose correction (map frame).
     Q_INVOKABLE void correctPose(double x, double y, double theta);
+    // Writes the session (robot map, edit layer, keepout, trajectory, settings) atomically.
+    Q_INVOKABLE bool saveSession(const QString& pathOrUrl);
+    // Opens a session: shows its map with its edits and maps on over it from where it ended.
+    Q_INVOKABLE bool openSession(const QString& pathOrUrl);
+    // map_server YAML + image exports (atomic; the image beside the YAML). The merged map is M,
+    // what goes to navigation; the edit layer is written as its own map (added cells occupied,
+    // deleted cells free, the rest unknown); the keepout mask is a nav2 costmap-filter mask with
+    // the map's origin and resolution (keepout occupied, the rest free).
+    Q_INVOKABLE bool exportMergedMap(const QString& yamlPathOrUrl);
+    Q_INVOKABLE bool exportRobotMap(const QString& yamlPathOrUrl);
+    Q_INVOKABLE bool exportEditLayer(const QString& yamlPathOrUrl);
+    Q_INVOKABLE bool exportKeepoutMask(const QString& yamlPathOrUrl);
+    // The merged map as a picture (PNG), edits coloured.
+    Q_INVOKABLE bool exportMapPicture(const QString& pngPathOrUrl);
+    // Restarts the crashed run's source and puts its journaled edits back (sent again).
+    Q_INVOKABLE bool restoreJournal();
+    // Keeps the crashed run's journal aside (<journal>.1) and forgets it.
+    Q_INVOKABLE void discardJournal();
     // The edit value the merger was last sent for grid cell (cx, cy) of the shown map.
     Q_INVOKABLE int sentEditAt(int cx, int cy) const;
 
@@ -112,6 +150,8 @@ signals:
     void latestChanged();
     void viewSnapshotChanged();
     void errorOccurred(QString message);
+    void recoveryChanged();
+    void notice(QString message);
     void editsAcknowledged(quint64 revision);
     void editsSent(int count);
     void poseCorrectionRequested();
@@ -130,8 +170,25 @@ private:
     void onSnapshot(MapSnapshotPtr s);
     void onFailed(const QString& message);
     void syncPending();
+    // Appends the changes to the crash journal (durable before they are sent). False on error.
+    bool journal(const std::vector<EditChange>& changes);
+    void checkJournal();
+    void setError(const QString& message);
+    bool requireMap(const char* what);
+    MergeResult currentMerge() const;
+    std::filesystem::path journalPath() const { return m_state_dir / "edits.journal"; }
+    std::filesystem::path journalSourcePath() const {
+        return m_state_dir / "edits.journal.source.json";
+    }
 
     EditLayerModel m_edits;
+    EditLayerModel m_keepout;
+    std::filesystem::path m_state_dir;
+    std::optional<EditJournal> m_journal;
+    int m_recoverable = 0;
+    QString m_recoverable_source;
+    bool m_unsaved = false;
+    QString m_session_file;
     QThread m_thread;
     MapperWorker* m_worker = nullptr;  // lives in m_thread; deleted by its finished signal
     SourceSpec m_spec;

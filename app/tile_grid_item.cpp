@@ -91,6 +91,7 @@ void TileGridItem::setSession(SessionController* s) {
     if (s) {
         connect(s, &SessionController::viewSnapshotChanged, this, &TileGridItem::onSnapshot);
         connect(s->editLayer(), &EditLayerModel::cellsChanged, this, &TileGridItem::onEditCells);
+        connect(s->keepoutLayer(), &EditLayerModel::cellsChanged, this, &TileGridItem::onEditCells);
         connect(s, &SessionController::poseCorrectionRequested, this, [this] { update(); });
     }
     emit sessionChanged();
@@ -296,16 +297,26 @@ bool TileGridItem::applyToolToCell(CellIndex c) {
         if (robot_occupied && u != kEditFree) return edits()->setCell(w, kEditFree);
         return false;
     }
+    if (m_tool == Tool::Keepout) {
+        // Paints the keepout zone; with Shift held, erases it.
+        return m_session->keepoutLayer()->setCell(w, m_erase_modifier ? kEditNone : kEditOccupied);
+    }
     return false;
 }
 
 bool TileGridItem::applyToolAt(double x, double y) {
     const QPoint c = cellAtItemPoint(x, y);
-    if (!edits()) return false;
-    edits()->beginStroke();
+    EditLayerModel* model = strokeModel();
+    if (!model) return false;
+    model->beginStroke();
     const bool changed = applyToolToCell({c.x(), c.y()});
-    edits()->endStroke();
+    model->endStroke();
     return changed;
+}
+
+EditLayerModel* TileGridItem::strokeModel() const {
+    if (!m_session) return nullptr;
+    return m_tool == Tool::Keepout ? m_session->keepoutLayer() : m_session->editLayer();
 }
 
 void TileGridItem::paintLine(CellIndex a, CellIndex b) {
@@ -321,11 +332,12 @@ void TileGridItem::mousePressEvent(QMouseEvent* e) {
     m_last_pos = e->position();
     if (m_tool == Tool::Pan || e->button() != Qt::LeftButton) {
         m_panning = true;
-    } else if (edits() && m_snapshot) {
+    } else if (strokeModel() && m_snapshot) {
         m_painting = true;
+        m_erase_modifier = e->modifiers().testFlag(Qt::ShiftModifier);
         const QPoint c = cellAtItemPoint(e->position().x(), e->position().y());
         m_last_cell = {c.x(), c.y()};
-        edits()->beginStroke();
+        strokeModel()->beginStroke();
         applyToolToCell(m_last_cell);
     }
     e->accept();
@@ -347,7 +359,7 @@ void TileGridItem::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void TileGridItem::mouseReleaseEvent(QMouseEvent* e) {
-    if (m_painting && edits()) edits()->endStroke();
+    if (m_painting && strokeModel()) strokeModel()->endStroke();
     m_painting = m_panning = false;
     e->accept();
 }
@@ -447,6 +459,7 @@ QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
     const OccupancyGrid& g = *m_snapshot->robot;
     const GridInfo& info = h.info();
     const EditLayer* layer = edits() ? &edits()->layer() : nullptr;
+    const EditLayer* keepout = m_session ? &m_session->keepoutLayer()->layer() : nullptr;
 
     if (m_all_dirty || !info.sameGeometry(m_tile_geometry)) {
         // New geometry: rebuild the tile nodes.
@@ -473,7 +486,7 @@ QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
             m_tile_dirty[i] = 0;
             const CellRect r = layout.tileRect(tx, ty);
             Tile*& tile = m_tiles[i];
-            QSGTexture* tex = window()->createTextureFromImage(renderTile(g, h, layer, r));
+            QSGTexture* tex = window()->createTextureFromImage(renderTile(g, h, layer, r, keepout));
             tex->setFiltering(QSGTexture::Nearest);
             if (!tile) {
                 // A node enters the tree with its texture (the software renderer needs one).

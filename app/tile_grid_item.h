@@ -46,7 +46,7 @@ class TileGridItem : public QQuickItem {
     Q_PROPERTY(int tileUploads READ tileUploads NOTIFY tileUploadsChanged)
 
 public:
-    enum class Tool { Pan, Add, Delete };
+    enum class Tool { Pan, Add, Delete, Keepout };
     Q_ENUM(Tool)
 
     explicit TileGridItem(QQuickItem* parent = nullptr);
@@ -129,6 +129,8 @@ private:
     bool applyToolToCell(CellIndex c);
     void paintLine(CellIndex from, CellIndex to);
     EditLayerModel* edits() const;
+    // The layer the current tool paints into (edits, or the keepout zone).
+    EditLayerModel* strokeModel() const;
     QPointF worldToItem(double wx, double wy) const;
     QPointF itemToWorld(const QPointF& p) const;
 
@@ -151,7 +153,7 @@ private:
     int m_tile_uploads = 0;
 
     // Interaction.
-    bool m_panning = false, m_painting = false;
+    bool m_panning = false, m_painting = false, m_erase_modifier = false;
     QPointF m_last_pos;
     CellIndex m_last_cell;
     bool m_cursor_inside = false;

@@ -15,7 +15,16 @@ inline constexpr QRgb kFree = 0xffffffff;      // white
 inline constexpr QRgb kUnknown = 0xff9e9e9e;   // grey
 inline constexpr QRgb kAdded = 0xff1565c0;     // operator-added: blue
 inline constexpr QRgb kDeleted = 0xffef5350;   // operator-deleted: red
+inline constexpr QRgb kKeepout = 0xff8e24aa;   // keepout zone tint: purple
 }  // namespace palette
+
+// A keepout cell: the cell's colour, half-way to the keepout tint.
+constexpr QRgb keepoutTint(QRgb c) {
+    auto mix = [](unsigned a, unsigned b) { return (a + b) / 2; };
+    return 0xff000000u | (mix((c >> 16) & 0xff, (palette::kKeepout >> 16) & 0xff) << 16) |
+           (mix((c >> 8) & 0xff, (palette::kKeepout >> 8) & 0xff) << 8) |
+           mix(c & 0xff, palette::kKeepout & 0xff);
+}
 
 // Colour of one cell from the robot value g, the merged value h and the operator's edit u.
 constexpr QRgb cellColour(int g, int h, int u) {
@@ -27,8 +36,9 @@ constexpr QRgb cellColour(int g, int h, int u) {
 }
 
 // The image of cells `rect` of the map (top image row = highest grid row), coloured by
-// cellColour from G, H and the edit layer (which may be null). G and H share one geometry.
+// cellColour from G, H and the edit layer, keepout cells tinted. G and H share one geometry;
+// either layer may be null.
 QImage renderTile(const OccupancyGrid& robot, const OccupancyGrid& merged, const EditLayer* edits,
-                  const CellRect& rect);
+                  const CellRect& rect, const EditLayer* keepout = nullptr);
 
 }  // namespace augmap

@@ -31,6 +31,10 @@ ApplicationWindow {
     Component.onCompleted: {
         sessionController.mapperName = startupMapper;
         if (!autoStart) return;
+        if (sessionController.recoverableEdits > 0) {
+            restoreDialog.open();  // it starts the run once the operator has decided
+            return;
+        }
         if (startupLog.length > 0) sessionController.openLog(startupLog);
         else sessionController.startScenario(startupScenario);
         tileGrid.forceActiveFocus();
@@ -40,6 +44,25 @@ ApplicationWindow {
         Menu {
             title: qsTr("&File")
             Action { text: qsTr("&Open log…"); shortcut: StandardKey.Open; onTriggered: openDialog.open() }
+            Action { text: qsTr("Open &session…"); shortcut: "Ctrl+Shift+O"; onTriggered: openSessionDialog.open() }
+            Action {
+                text: qsTr("&Save session");
+                shortcut: StandardKey.Save
+                enabled: sessionController.hasLatest
+                onTriggered: sessionController.sessionFile.length > 0 ? sessionController.saveSession(sessionController.sessionFile)
+                                                                      : saveSessionDialog.open()
+            }
+            Action { text: qsTr("Save session &as…"); enabled: sessionController.hasLatest; onTriggered: saveSessionDialog.open() }
+            Menu {
+                title: qsTr("&Export")
+                enabled: sessionController.hasLatest
+                Action { text: qsTr("Merged map (for navigation)…"); onTriggered: exportDialog.ask("merged") }
+                Action { text: qsTr("Robot-only map…"); onTriggered: exportDialog.ask("robot") }
+                Action { text: qsTr("Edit layer…"); onTriggered: exportDialog.ask("edits") }
+                Action { text: qsTr("Keepout mask (nav2 costmap filter)…"); onTriggered: exportDialog.ask("keepout") }
+                Action { text: qsTr("Map picture (PNG)…"); onTriggered: exportDialog.ask("picture") }
+                Action { text: qsTr("Screenshot of the view (PNG)…"); onTriggered: exportDialog.ask("screenshot") }
+            }
             Menu {
                 id: scenarioMenu
                 title: qsTr("&Simulate scenario")
@@ -133,7 +156,7 @@ ApplicationWindow {
             spacing: 10
             Repeater {
                 model: [["#000000", qsTr("occupied")], ["#ffffff", qsTr("free")], ["#9e9e9e", qsTr("unknown")],
-                        ["#1565c0", qsTr("added")], ["#ef5350", qsTr("deleted")]]
+                        ["#1565c0", qsTr("added")], ["#ef5350", qsTr("deleted")], ["#c792d4", qsTr("keepout")]]
                 delegate: Row {
                     required property var modelData
                     spacing: 4
@@ -150,6 +173,86 @@ ApplicationWindow {
         nameFilters: [qsTr("CARMEN logs (*.log *.clf *.gz)"), qsTr("All files (*)")]
         onAccepted: sessionController.openLog(selectedFile.toString())
     }
+
+    FileDialog {
+        id: openSessionDialog
+        title: qsTr("Open a session")
+        nameFilters: [qsTr("augmap sessions (*.augmap)"), qsTr("All files (*)")]
+        onAccepted: sessionController.openSession(selectedFile.toString())
+    }
+
+    FileDialog {
+        id: saveSessionDialog
+        title: qsTr("Save the session")
+        fileMode: FileDialog.SaveFile
+        defaultSuffix: "augmap"
+        nameFilters: [qsTr("augmap sessions (*.augmap)")]
+        onAccepted: sessionController.saveSession(selectedFile.toString())
+    }
+
+    FileDialog {
+        id: exportDialog
+        property string kind: "merged"
+        function ask(k) {
+            kind = k;
+            const png = k === "picture" || k === "screenshot";
+            defaultSuffix = png ? "png" : "yaml";
+            nameFilters = png ? [qsTr("PNG pictures (*.png)")] : [qsTr("map_server maps (*.yaml)")];
+            title = png ? qsTr("Export a picture") : qsTr("Export a map (YAML + image beside it)");
+            open();
+        }
+        fileMode: FileDialog.SaveFile
+        onAccepted: {
+            const f = selectedFile.toString();
+            if (kind === "merged") sessionController.exportMergedMap(f);
+            else if (kind === "robot") sessionController.exportRobotMap(f);
+            else if (kind === "edits") sessionController.exportEditLayer(f);
+            else if (kind === "keepout") sessionController.exportKeepoutMask(f);
+            else if (kind === "picture") sessionController.exportMapPicture(f);
+            else tileGrid.grabToImage(result => {
+                if (!result.saveToFile(selectedFile)) sessionController.notice(qsTr("Could not write %1").arg(f));
+            });
+        }
+    }
+
+    Dialog {
+        id: restoreDialog
+        objectName: "restoreDialog"
+        title: qsTr("augmap did not close cleanly")
+        anchors.centerIn: parent
+        modal: true
+        closePolicy: Popup.NoAutoClose
+        standardButtons: Dialog.Yes | Dialog.No
+        Label {
+            width: Math.min(560, window.width - 80)
+            wrapMode: Text.Wrap
+            text: qsTr("The last run (%1) ended without saving. %2 edits it had sent to the merger are in the crash journal.\n\nRestore them and map that source again?")
+                  .arg(sessionController.recoverableSource).arg(sessionController.recoverableEdits)
+        }
+        onAccepted: sessionController.restoreJournal()
+        onRejected: {
+            sessionController.discardJournal();
+            if (window.startupLog.length > 0) sessionController.openLog(window.startupLog);
+            else sessionController.startScenario(window.startupScenario);
+        }
+    }
+
+    Connections {
+        target: sessionController
+        function onNotice(message) { noticeLabel.text = message; noticeTimer.restart(); }
+    }
+    Label {
+        id: noticeLabel
+        objectName: "noticeLabel"
+        anchors.horizontalCenter: parent.horizontalCenter
+        anchors.bottom: parent.bottom
+        anchors.bottomMargin: 48
+        visible: noticeTimer.running
+        padding: 8
+        background: Rectangle { color: "#e0323232"; radius: 4 }
+        color: "white"
+    }
+    Timer { id: noticeTimer; interval: 4000 }
 
     Dialog {
         id: errorDialog

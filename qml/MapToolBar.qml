@@ -76,6 +76,15 @@ ToolBar {
             checked: bar.grid.tool === TileGridItem.Delete
             onClicked: bar.grid.tool = TileGridItem.Delete
         }
+        ToolButtonText {
+            objectName: "keepoutTool"
+            text: qsTr("Keepout")
+            tip: qsTr("Paint a keepout zone for nav2's costmap filter (Shift-drag erases)")
+            checkable: true
+            ButtonGroup.group: tools
+            checked: bar.grid.tool === TileGridItem.Keepout
+            onClicked: bar.grid.tool = TileGridItem.Keepout
+        }
         ToolSeparator {}
         ToolButtonText {
             objectName: "undoButton"

@@ -326,6 +326,10 @@ int runRun(int argc, char** argv) {
             editsInForce(player->layer() ? *player->layer() : none, pipeline->merger().edits(),
                          *final_update.robot, *final_update.merged);
         metrics["edits_checked_after_updates"] = final_update.map_updates - last_edit_publication;
+        metrics["map_after_edits"] = {
+            {"width", map_after_edits.width},
+            {"height", map_after_edits.height},
+            {"origin", {map_after_edits.origin_x, map_after_edits.origin_y}}};
     }
 
     try {

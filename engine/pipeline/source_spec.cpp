@@ -24,6 +24,45 @@ std::vector<std::string> defaultScenarioDirs(const std::string& executable_dir) 
     return dirs;
 }
 
+nlohmann::json sourceSpecToJson(const SourceSpec& spec) {
+    return {{"kind", spec.kind == SourceSpec::Kind::Scenario ? "scenario" : "carmen_log"},
+            {"location", spec.location},
+            {"seed", spec.seed},
+            {"mapper", spec.mapper == SourceSpec::MapperKind::ParticleFilter ? "rbpf" : "odometry"},
+            {"particles", spec.particles},
+            {"threads", spec.threads},
+            {"params", spec.mapper_params}};
+}
+
+void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec) {
+    auto field = [&](const char* name) -> const nlohmann::json& {
+        if (!j.is_object() || !j.contains(name))
+            throw std::invalid_argument(std::string("source: missing ") + name);
+        return j.at(name);
+    };
+    try {
+        const std::string kind = field("kind").get<std::string>();
+        if (kind != "scenario" && kind != "carmen_log")
+            throw std::invalid_argument("source.kind must be scenario or carmen_log");
+        const std::string mapper = field("mapper").get<std::string>();
+        if (mapper != "rbpf" && mapper != "odometry")
+            throw std::invalid_argument("source.mapper must be rbpf or odometry");
+        const int particles = field("particles").get<int>();
+        if (particles < 1 || particles > 10000)
+            throw std::invalid_argument("source.particles out of range");
+        spec.kind = kind == "scenario" ? SourceSpec::Kind::Scenario : SourceSpec::Kind::CarmenLog;
+        spec.location = field("location").get<std::string>();
+        spec.seed = field("seed").get<std::uint64_t>();
+        spec.mapper = mapper == "rbpf" ? SourceSpec::MapperKind::ParticleFilter
+                                       : SourceSpec::MapperKind::Odometry;
+        spec.particles = particles;
+        spec.threads = j.value("threads", 0);
+        spec.mapper_params = j.value("params", std::map<std::string, double>{});
+    } catch (const nlohmann::json::exception& e) {
+        throw std::invalid_argument(std::string("source: ") + e.what());
+    }
+}
+
 std::unique_ptr<MappingPipeline> makePipeline(const SourceSpec& spec) {
     std::unique_ptr<SensorSource> source;
     if (spec.kind == SourceSpec::Kind::Scenario) {
@@ -41,7 +80,10 @@ std::unique_ptr<MappingPipeline> makePipeline(const SourceSpec& spec) {
         for (const auto& [name, value] : spec.mapper_params) setGMappingParam(params, name, value);
         mapper = makeRbpfMapper(params, RbpfOptions{spec.seed, spec.threads});
     }
-    return std::make_unique<MappingPipeline>(std::move(source), std::move(mapper));
+    auto pipeline = std::make_unique<MappingPipeline>(std::move(source), std::move(mapper));
+    if (spec.resume)
+        pipeline->resumeFrom(spec.resume->robot_map, spec.resume->trajectory, spec.resume->stamp);
+    return pipeline;
 }
 
 }  // namespace augmap

@@ -135,7 +135,7 @@ void RbpfMapper::improvePose(Particle& p, const PreparedScan& ps, RbpfRng& rng) 
     p.score = score;
     if (!(score > m_params.minimumScore)) {
         // Untrusted match: keep the odometry sample, weight by its likelihood.
-        p.log_weight += m_matcher.evaluate(p.map, ps, p.pose).likelihood;
+        p.log_weight += m_matcher.likelihood(p.map, ps, p.pose);
         return;
     }
     // Improved proposal: a Gaussian fitted to the likelihood sampled around the match.
@@ -154,7 +154,7 @@ void RbpfMapper::improvePose(Particle& p, const PreparedScan& ps, RbpfRng& rng) 
                 const Eigen::Vector3d o(ix * m_params.llsamplestep, iy * m_params.llsamplestep,
                                         it * m_params.lasamplestep);
                 const Pose2D q{best.x + o.x(), best.y + o.y(), normalizeAngle(best.theta + o.z())};
-                const double l = m_matcher.evaluate(p.map, ps, q).likelihood;
+                const double l = m_matcher.likelihood(p.map, ps, q);
                 offs.push_back(o);
                 ll.push_back(l);
                 lmax = std::max(lmax, l);
@@ -322,6 +322,15 @@ std::vector<TimedPose> RbpfMapper::trajectory() const {
         }
         a = b;
     }
+    return out;
+}
+
+std::vector<std::uint8_t> RbpfMapper::trajectoryMatched() const {
+    std::vector<std::uint8_t> out;
+    if (m_particles.empty()) return out;
+    for (const TrajectoryNode* n = m_particles[m_best].node.get(); n; n = n->parent.get())
+        out.push_back(n->matched ? 1 : 0);
+    std::reverse(out.begin(), out.end());
     return out;
 }
 

@@ -63,6 +63,8 @@ public:
     const std::vector<double>& weights() const { return m_weights; }
     // Index of the best particle (highest weight).
     std::size_t bestParticle() const { return m_best; }
+    // For each pose of trajectory(): 1 where it is a scan-matched pose, 0 where odometry-filled.
+    std::vector<std::uint8_t> trajectoryMatched() const;
     // The map of particle i rendered like map() (diagnostics, tests).
     OccupancyGrid particleMap(std::size_t i) const;
     // Allocated tiles of particle i's map.

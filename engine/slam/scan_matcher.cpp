@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "slam/log_odds_mapper.h"  // traceRay
+#include "grid/line_raster.h"
 
 namespace augmap {
 
@@ -74,8 +74,9 @@ ScanMatcher::ScanMatcher(const GMappingParams& p)
       m_astep(p.astep),
       m_iterations(p.iterations) {}
 
-MatchResult ScanMatcher::evaluate(const SharedTileMap& map, const PreparedScan& s,
-                                  const Pose2D& pose) const {
+template <bool kScore, bool kLikelihood>
+MatchResult ScanMatcher::evaluateImpl(const SharedTileMap& map, const PreparedScan& s,
+                                      const Pose2D& pose) const {
     MatchResult out;
     const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
     const std::size_t n = s.hit_x.size();
@@ -89,37 +90,83 @@ MatchResult ScanMatcher::evaluate(const SharedTileMap& map, const PreparedScan& 
         const int ifx = cellIndex(fx, m_inv_res), ify = cellIndex(fy, m_inv_res);
         double best = std::numeric_limits<double>::max();
         bool found = false;
-        for (int dy = -k; dy <= k; ++dy) {
-            for (int dx = -k; dx <= k; ++dx) {
-                const MapCell* cell = map.cell(ihx + dx, ihy + dy);
-                if (!cell || 10u * cell->n <= cell->visits) continue;  // not fuller than 0.1
-                const MapCell* fcell = map.cell(ifx + dx, ify + dy);
-                if (fcell && 10u * fcell->n >= fcell->visits && fcell->visits > 0)
-                    continue;  // free side is not free
-                const double mx = (ihx + dx + 0.5) * m_res + static_cast<double>(cell->mx);
-                const double my = (ihy + dy + 0.5) * m_res + static_cast<double>(cell->my);
-                const double d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
-                if (d2 < best) {
-                    best = d2;
-                    found = true;
+        // A window cell (hit side) and its free-side partner both inside one tile each: index
+        // the tiles directly (the common case); otherwise look every cell up.
+        const int lhx = ihx & kMapTileMask, lhy = ihy & kMapTileMask;
+        const int lfx = ifx & kMapTileMask, lfy = ify & kMapTileMask;
+        const bool inside = lhx >= k && lhx < kMapTileSize - k && lhy >= k &&
+                            lhy < kMapTileSize - k && lfx >= k && lfx < kMapTileSize - k &&
+                            lfy >= k && lfy < kMapTileSize - k;
+        if (inside) {
+            const MapTile* th = map.tileAt(tileOf(ihx), tileOf(ihy));
+            if (th) {
+                const MapTile* tf = map.tileAt(tileOf(ifx), tileOf(ify));
+                for (int dy = -k; dy <= k; ++dy) {
+                    for (int dx = -k; dx <= k; ++dx) {
+                        const MapCell& cell = th->cells[static_cast<std::size_t>(
+                            ((lhy + dy) << kMapTileBits) + lhx + dx)];
+                        if (!cell.matchable()) continue;
+                        if (tf && !tf->cells[static_cast<std::size_t>(((lfy + dy) << kMapTileBits) +
+                                                                      lfx + dx)]
+                                       .freeForMatch())
+                            continue;
+                        const double mx = (ihx + dx + 0.5) * m_res + static_cast<double>(cell.mx);
+                        const double my = (ihy + dy + 0.5) * m_res + static_cast<double>(cell.my);
+                        const double d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
+                        if (d2 < best) {
+                            best = d2;
+                            found = true;
+                        }
+                    }
+                }
+            }
+        } else {
+            for (int dy = -k; dy <= k; ++dy) {
+                for (int dx = -k; dx <= k; ++dx) {
+                    const MapCell* cell = map.cell(ihx + dx, ihy + dy);
+                    if (!cell || !cell->matchable()) continue;
+                    const MapCell* fcell = map.cell(ifx + dx, ify + dy);
+                    if (fcell && !fcell->freeForMatch()) continue;
+                    const double mx = (ihx + dx + 0.5) * m_res + static_cast<double>(cell->mx);
+                    const double my = (ihy + dy + 0.5) * m_res + static_cast<double>(cell->my);
+                    const double d2 = (hx - mx) * (hx - mx) + (hy - my) * (hy - my);
+                    if (d2 < best) {
+                        best = d2;
+                        found = true;
+                    }
                 }
             }
         }
         if (found) {
-            out.score += std::exp(-best / m_sigma);
-            out.likelihood += -best / m_lsigma;
+            if constexpr (kScore) out.score += std::exp(-best / m_sigma);
+            if constexpr (kLikelihood) out.likelihood += -best / m_lsigma;
         } else {
-            out.likelihood += m_null_likelihood;
+            if constexpr (kLikelihood) out.likelihood += m_null_likelihood;
         }
     }
     return out;
+}
+
+MatchResult ScanMatcher::evaluate(const SharedTileMap& map, const PreparedScan& s,
+                                  const Pose2D& pose) const {
+    return evaluateImpl<true, true>(map, s, pose);
+}
+
+double ScanMatcher::score(const SharedTileMap& map, const PreparedScan& s,
+                          const Pose2D& pose) const {
+    return evaluateImpl<true, false>(map, s, pose).score;
+}
+
+double ScanMatcher::likelihood(const SharedTileMap& map, const PreparedScan& s,
+                               const Pose2D& pose) const {
+    return evaluateImpl<false, true>(map, s, pose).likelihood;
 }
 
 double ScanMatcher::optimize(const SharedTileMap& map, const PreparedScan& s, const Pose2D& init,
                              Pose2D* best) const {
     double best_score = -1.0;
     Pose2D current = init;
-    double current_score = evaluate(map, s, current).score;
+    double current_score = score(map, s, current);
     double adelta = m_astep, ldelta = m_lstep;
     int refinement = 0;
     do {
@@ -139,7 +186,7 @@ double ScanMatcher::optimize(const SharedTileMap& map, const PreparedScan& s, co
             {current.x, current.y, normalizeAngle(current.theta - adelta)},
         };
         for (const Pose2D& m : moves) {
-            const double sc = evaluate(map, s, m).score;
+            const double sc = score(map, s, m);
             if (sc > current_score) {
                 current_score = sc;
                 best_local = m;

@@ -40,6 +40,9 @@ public:
 
     // Score and likelihood of `pose` on `map`.
     MatchResult evaluate(const SharedTileMap& map, const PreparedScan& s, const Pose2D& pose) const;
+    // Score only / likelihood only (cheaper).
+    double score(const SharedTileMap& map, const PreparedScan& s, const Pose2D& pose) const;
+    double likelihood(const SharedTileMap& map, const PreparedScan& s, const Pose2D& pose) const;
     // Hill climbing from `init` with steps lstep/astep halved `iterations` times; returns the
     // best score and sets *best.
     double optimize(const SharedTileMap& map, const PreparedScan& s, const Pose2D& init,
@@ -51,6 +54,10 @@ public:
     TileRect scanTiles(const PreparedScan& s, const Pose2D& pose) const;
 
 private:
+    template <bool kScore, bool kLikelihood>
+    MatchResult evaluateImpl(const SharedTileMap& map, const PreparedScan& s,
+                             const Pose2D& pose) const;
+
     double m_res, m_inv_res;
     int m_kernel;
     double m_sigma, m_lsigma, m_null_likelihood;

@@ -20,6 +20,12 @@ struct MapCell {
     // n / visits > t, the occupied test of the scan matcher (t = 0.1).
     bool fullerThan(double t) const { return visits > 0 && n > t * visits; }
     double fullness() const { return visits > 0 ? static_cast<double>(n) / visits : -1.0; }
+    // The scan matcher's tests (GMapping's fullness threshold 0.1): an occupied candidate
+    // (n / visits > 0.1), and a free-side cell (unknown or n / visits < 0.1).
+    bool matchable() const { return 10 * static_cast<int>(n) > static_cast<int>(visits); }
+    bool freeForMatch() const {
+        return 10 * static_cast<int>(n) < static_cast<int>(visits) || visits == 0;
+    }
     // A beam ended in this cell at offset (ox, oy) from its centre.
     void hit(float ox, float oy) {
         saturate();

@@ -65,7 +65,7 @@ void writePng(const OccupancyGrid& g, const std::string& path) {
     std::fprintf(stderr,
                  "usage: bench_rbpf [--log PATH] [--reference PATH] [--threads N] [--seed S]\n"
                  "                  [--max-scans K] [--param name=value ...] [--png OUT.png]\n"
-                 "                  [--fov RAD] [--list-params]\n");
+                 "                  [--fov RAD] [--dump ERRORS.txt] [--list-params]\n");
     std::exit(2);
 }
 
@@ -74,7 +74,7 @@ void writePng(const OccupancyGrid& g, const std::string& path) {
 int main(int argc, char** argv) {
     std::string log = std::string(AUGMAP_SHARED_DATA) + "/mit-csail/mit-csail.clf.gz";
     std::string reference = std::string(AUGMAP_SHARED_DATA) + "/mit-csail/csail-corrected.log.gz";
-    std::string png;
+    std::string png, dump;
     GMappingParams params;
     RbpfOptions opts;
     CarmenOptions copts;
@@ -96,6 +96,8 @@ int main(int argc, char** argv) {
                 opts.seed = std::stoull(value());
             } else if (a == "--max-scans") {
                 max_scans = std::stoull(value());
+            } else if (a == "--dump") {
+                dump = value();
             } else if (a == "--png") {
                 png = value();
             } else if (a == "--fov") {
@@ -174,6 +176,34 @@ int main(int argc, char** argv) {
                     "relative       trans %.3f +- %.3f m, rot %.2f +- %.2f deg (%zu pairs "
                     "within 5 m)\n",
                     rel.trans_mean, rel.trans_std, rel.rot_mean, rel.rot_std, rel.pairs);
+                if (!dump.empty()) {
+                    // raw index, reference index, estimate (fitted), reference, error
+                    FILE* f = std::fopen(dump.c_str(), "w");
+                    if (!f) throw std::runtime_error("cannot write " + dump);
+                    for (std::size_t k = 0; k < est.size(); ++k) {
+                        const Pose2D e = ate.fit.apply(est[k]);
+                        std::fprintf(f, "%zu %zu %.4f %.4f %.4f %.4f %.4f %.4f %.4f\n",
+                                     pairs[k].first, pairs[k].second, e.x, e.y, e.theta, gt[k].x,
+                                     gt[k].y, gt[k].theta,
+                                     std::hypot(e.x - gt[k].x, e.y - gt[k].y));
+                    }
+                    std::fclose(f);
+                }
+                const std::vector<std::uint8_t> matched = mapper.trajectoryMatched();
+                std::vector<Pose2D> est_m, gt_m;
+                for (std::size_t k = 0; k < est.size(); ++k)
+                    if (matched[pairs[k].first]) {
+                        est_m.push_back(est[k]);
+                        gt_m.push_back(gt[k]);
+                    }
+                if (est_m.size() >= 2) {
+                    const AteResult am = absoluteTrajectoryError(est_m, gt_m);
+                    const RelativeErrorResult rm = relativeErrors(est_m, gt_m, 5.0);
+                    std::printf(
+                        "on own updates %zu poses: ATE rmse %.3f m, relative trans %.3f m, "
+                        "rot %.2f deg\n",
+                        est_m.size(), am.rmse, rm.trans_mean, rm.rot_mean);
+                }
                 const AteResult oate = absoluteTrajectoryError(odo, gt);
                 const RelativeErrorResult orel = relativeErrors(odo, gt, 5.0);
                 std::printf("odometry only  ATE rmse %.3f m, relative trans %.3f m, rot %.2f deg\n",

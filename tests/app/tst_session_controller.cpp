@@ -1,0 +1,193 @@
+// SessionController persistence: crash journal and restore, session save / open / resume,
+// exports, and bad files that leave the operator's work untouched.
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <fstream>
+
+#include "io/edit_journal.h"
+#include "io/map_yaml.h"
+#include "session_controller.h"
+
+using namespace augmap;
+
+class TstSessionController : public QObject {
+    Q_OBJECT
+    QTemporaryDir m_dir;
+
+    // A controller mapping the lab fast with the odometry mapper, paused after some maps.
+    static void startLab(SessionController& s) {
+        s.setMapperName(QStringLiteral("odometry"));
+        s.setSpeed(0);
+        s.startScenario(QStringLiteral("lab"));
+        QTRY_VERIFY_WITH_TIMEOUT(s.mapUpdates() >= 10, 30000);
+        s.setPaused(true);
+    }
+    // n free and m occupied cells of the newest robot map, as world cells.
+    static std::vector<EditChange> someEdits(const SessionController& s, int n, int m) {
+        const OccupancyGrid& g = *s.latestSnapshot()->robot;
+        std::vector<EditChange> out;
+        int free = 0, occ = 0;
+        for (std::size_t i = 0; i < g.data().size(); i += 7) {
+            const int v = g.data()[i];
+            if (v >= 0 && v < 20 && free < n) {
+                out.push_back({g.info().toWorldCell(g.info().cellAt(i)), 100});
+                ++free;
+            } else if (v >= 80 && occ < m) {
+                out.push_back({g.info().toWorldCell(g.info().cellAt(i)), -100});
+                ++occ;
+            }
+        }
+        return out;
+    }
+
+private slots:
+    void initTestCase() {
+        QVERIFY(m_dir.isValid());
+        qputenv("AUGMAP_STATE_DIR", m_dir.filePath("state").toUtf8());
+    }
+
+    void acknowledgedEditsSurviveACrash() {
+        EditLayer expected(0.05);
+        {
+            SessionController a;
+            QCOMPARE(a.recoverableEdits(), 0);
+            startLab(a);
+            const auto edits = someEdits(a, 6, 4);
+            QCOMPARE(edits.size(), std::size_t(10));
+            a.editLayer()->applyChanges(edits);
+            a.sendMap();
+            QTRY_COMPARE_WITH_TIMEOUT(a.acknowledgedRevision(), a.editLayer()->revision(), 5000);
+            QVERIFY2(a.lastError().isEmpty(), qPrintable(a.lastError()));
+            QVERIFY(a.unsavedEdits());
+            // Acknowledged means durable: the journal on disk already holds every change.
+            const JournalReplay r =
+                EditJournal::replay(m_dir.filePath("state/edits.journal").toStdString());
+            EditLayer onDisk(r.resolution);
+            r.applyTo(onDisk);
+            QVERIFY(onDisk == a.editLayer()->layer());
+            expected = a.editLayer()->layer();
+            // Destroyed with unsaved edits: to the journal this is the same as a crash.
+        }
+        SessionController b;
+        QCOMPARE(b.recoverableEdits(), 10);
+        QCOMPARE(b.recoverableSource(), QStringLiteral("lab"));
+        QVERIFY(b.restoreJournal());
+        QCOMPARE(b.recoverableEdits(), 0);
+        QVERIFY(b.editLayer()->layer() == expected);
+        QTRY_VERIFY_WITH_TIMEOUT(b.hasLatest(), 30000);
+        QTRY_COMPARE_WITH_TIMEOUT(b.acknowledgedRevision(), b.editLayer()->revision(), 5000);
+        b.setPaused(true);
+        // The edits are in the merged map again (by Table I: a deletion on a cell the new run
+        // has not seen yet stays unknown until it does).
+        QTRY_VERIFY_WITH_TIMEOUT(b.latestEditsRevision() == b.editLayer()->revision(), 5000);
+        const auto h = b.latestSnapshot()->merged;
+        const auto g = b.latestSnapshot()->robot;
+        int added = 0;
+        for (const auto& [w, v] : expected.cells()) {
+            const CellIndex c = h->info().fromWorldCell(w);
+            if (!h->info().contains(c)) continue;
+            QCOMPARE(h->at(c), mergeCell(g->at(c), v).h);
+            added += v == 100;
+        }
+        QCOMPARE(added, 6);
+    }
+
+    void saveOpenAndResume() {
+        const QString file = m_dir.filePath("lab.augmap");
+        EditLayer saved(0.05);
+        double stamp = 0;
+        {
+            SessionController a;
+            if (a.recoverableEdits() > 0) a.discardJournal();
+            startLab(a);
+            a.editLayer()->applyChanges(someEdits(a, 3, 2));
+            a.sendMap();
+            a.keepoutLayer()->applyChanges({{{10, 10}, 100}, {{11, 10}, 100}});
+            QVERIFY2(a.saveSession(file), qPrintable(a.lastError()));
+            QVERIFY(!a.unsavedEdits());
+            saved = a.editLayer()->layer();
+            stamp = a.latestSnapshot()->stamp;
+        }
+        SessionController b;
+        QCOMPARE(b.recoverableEdits(), 0);  // saved, clean exit: nothing to recover
+        b.setMapperName(QStringLiteral("odometry"));
+        b.setSpeed(0);
+        QVERIFY2(b.openSession(file), qPrintable(b.lastError()));
+        QVERIFY(b.editLayer()->layer() == saved);
+        QCOMPARE(b.keepoutLayer()->count(), 2);
+        QVERIFY(b.viewSnapshot());  // the saved map shows at once
+        QCOMPARE(b.viewSnapshot()->stamp, stamp);
+        // Mapping resumes after the saved sensor time.
+        QTRY_VERIFY_WITH_TIMEOUT(b.latestSnapshot() && b.latestSnapshot()->scans_processed > 0,
+                                 30000);
+        QVERIFY(b.latestSnapshot()->stamp >= stamp);
+        QVERIFY(b.latestSnapshot()->trajectory->size() > 10);
+        b.setPaused(true);
+    }
+
+    void badSessionFilesChangeNothing() {
+        SessionController s;
+        if (s.recoverableEdits() > 0) s.discardJournal();
+        startLab(s);
+        s.editLayer()->applyChanges(someEdits(s, 2, 1));
+        const EditLayer before = s.editLayer()->layer();
+        const MapSnapshotPtr view = s.viewSnapshot();
+        const QString bad = m_dir.filePath("bad.augmap");
+        for (const QByteArray& content :
+             {QByteArray("{\"format\": \"augmap-session\", \"vers"), QByteArray("not json"),
+              QByteArray("{\"format\":\"something-else\",\"version\":1}")}) {
+            QFile f(bad);
+            QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+            f.write(content);
+            f.close();
+            QVERIFY(!s.openSession(bad));
+            QVERIFY2(s.lastError().contains(QStringLiteral("bad.augmap")),
+                     qPrintable(s.lastError()));
+            QVERIFY(s.editLayer()->layer() == before);
+            QCOMPARE(s.viewSnapshot(), view);
+        }
+        QVERIFY(!s.openSession(m_dir.filePath("missing.augmap")));
+        QVERIFY(s.lastError().contains(QStringLiteral("missing.augmap")));
+        QVERIFY(s.editLayer()->layer() == before);
+    }
+
+    void exports() {
+        SessionController s;
+        if (s.recoverableEdits() > 0) s.discardJournal();
+        startLab(s);
+        const auto edits = someEdits(s, 4, 3);
+        s.editLayer()->applyChanges(edits);
+        s.keepoutLayer()->applyChanges({{edits.front().cell, 100}});
+        QVERIFY(s.exportMergedMap(m_dir.filePath("merged.yaml")));
+        QVERIFY(s.exportRobotMap(m_dir.filePath("robot.yaml")));
+        QVERIFY(s.exportEditLayer(m_dir.filePath("edits.yaml")));
+        QVERIFY(s.exportKeepoutMask(m_dir.filePath("keepout.yaml")));
+        QVERIFY(s.exportMapPicture(m_dir.filePath("map.png")));
+        const LoadedMap merged = loadMap(m_dir.filePath("merged.yaml").toStdString());
+        const LoadedMap robot = loadMap(m_dir.filePath("robot.yaml").toStdString());
+        const LoadedMap layer = loadMap(m_dir.filePath("edits.yaml").toStdString());
+        const LoadedMap keepout = loadMap(m_dir.filePath("keepout.yaml").toStdString());
+        const GridInfo& info = merged.grid.info();
+        QVERIFY(info.sameGeometry(keepout.grid.info()) && info.sameGeometry(layer.grid.info()));
+        for (const EditChange& e : edits) {
+            const CellIndex c = info.fromWorldCell(e.cell);
+            QCOMPARE(int(merged.grid.at(c)), e.value == 100 ? 100 : 0);
+            QCOMPARE(int(layer.grid.at(c)), e.value == 100 ? 100 : 0);
+            QVERIFY(robot.grid.at(c) == (e.value == 100 ? 0 : 100));  // the robot's own view
+        }
+        int keep = 0;
+        for (auto v : keepout.grid.data()) keep += v == 100;
+        QCOMPARE(keep, 1);
+        // A folder that cannot exist: an error naming it, nothing written.
+        QFile blocker(m_dir.filePath("blocker"));
+        QVERIFY(blocker.open(QIODevice::WriteOnly));
+        blocker.close();
+        QVERIFY(!s.exportMergedMap(m_dir.filePath("blocker/out.yaml")));
+        QVERIFY(s.lastError().contains(QStringLiteral("blocker")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TstSessionController)
+#include "tst_session_controller.moc"
