@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_set>
 
 #include "grid/line_raster.h"
@@ -47,12 +48,15 @@ std::pair<int, int> centreRange(double lo, double hi, double origin, double res)
     return {a, b};
 }
 
-double segmentDistance(double px, double py, WorldPoint a, WorldPoint b) {
+// Distance from p to the segment a-b across it, or infinity beyond its ends (flat caps).
+double acrossDistance(double px, double py, WorldPoint a, WorldPoint b) {
     const double dx = b.x - a.x, dy = b.y - a.y;
     const double len2 = dx * dx + dy * dy;
-    double t = len2 > 0.0 ? ((px - a.x) * dx + (py - a.y) * dy) / len2 : 0.0;
-    t = std::clamp(t, 0.0, 1.0);
-    return std::hypot(px - (a.x + t * dx), py - (a.y + t * dy));
+    if (len2 <= 0.0) return std::hypot(px - a.x, py - a.y);
+    const double t = ((px - a.x) * dx + (py - a.y) * dy) / len2;
+    constexpr double kSlack = 1e-9;  // points on the caps count as inside
+    if (t < -kSlack || t > 1.0 + kSlack) return std::numeric_limits<double>::infinity();
+    return std::abs((px - a.x) * dy - (py - a.y) * dx) / std::sqrt(len2);
 }
 
 bool insidePolygon(double px, double py, std::span<const WorldPoint> poly) {
@@ -120,7 +124,7 @@ std::vector<CellIndex> cellsOnLine(const GridInfo& info, WorldPoint a, WorldPoin
         centreRange(std::min(a.y, b.y) - h, std::max(a.y, b.y) + h, info.origin_y, info.resolution);
     for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x)
-            if (segmentDistance(info.cellCenterX(x), info.cellCenterY(y), a, b) <= h)
+            if (acrossDistance(info.cellCenterX(x), info.cellCenterY(y), a, b) <= h)
                 out.add({x, y});
     return out.take();
 }
@@ -142,21 +146,28 @@ std::vector<CellIndex> cellsInRect(const GridInfo& info, WorldPoint corner0, Wor
 
 std::vector<CellIndex> cellsInPolygon(const GridInfo& info, std::span<const WorldPoint> polygon) {
     CellSet out;
-    for (const WorldPoint& p : polygon) out.add(info.worldToCell(p.x, p.y));
-    if (polygon.size() < 3) return out.take();
-    double lx = polygon[0].x, hx = lx, ly = polygon[0].y, hy = ly;
-    for (const WorldPoint& p : polygon) {
-        lx = std::min(lx, p.x);
-        hx = std::max(hx, p.x);
-        ly = std::min(ly, p.y);
-        hy = std::max(hy, p.y);
+    if (polygon.size() >= 3) {
+        double lx = polygon[0].x, hx = lx, ly = polygon[0].y, hy = ly;
+        for (const WorldPoint& p : polygon) {
+            lx = std::min(lx, p.x);
+            hx = std::max(hx, p.x);
+            ly = std::min(ly, p.y);
+            hy = std::max(hy, p.y);
+        }
+        const auto [x0, x1] = centreRange(lx, hx, info.origin_x, info.resolution);
+        const auto [y0, y1] = centreRange(ly, hy, info.origin_y, info.resolution);
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x)
+                if (insidePolygon(info.cellCenterX(x), info.cellCenterY(y), polygon))
+                    out.add({x, y});
     }
-    const auto [x0, x1] = centreRange(lx, hx, info.origin_x, info.resolution);
-    const auto [y0, y1] = centreRange(ly, hy, info.origin_y, info.resolution);
-    for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x)
-            if (insidePolygon(info.cellCenterX(x), info.cellCenterY(y), polygon)) out.add({x, y});
-    return out.take();
+    std::vector<CellIndex> cells = out.take();
+    if (cells.empty())  // smaller than a cell: the cells holding its vertices
+        for (const WorldPoint& p : polygon) {
+            const CellIndex c = info.worldToCell(p.x, p.y);
+            if (std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
+        }
+    return cells;
 }
 
 std::vector<EditChange> paintChanges(const GridInfo& info, std::span<const CellIndex> cells,

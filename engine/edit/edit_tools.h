@@ -24,15 +24,16 @@ struct WorldPoint {
 
 // Grid cells whose centre lies within `radius` of `center`, and always the cell holding it.
 std::vector<CellIndex> cellsInDisc(const GridInfo& info, WorldPoint center, double radius);
-// Cells whose centre lies within width / 2 of the segment a-b, and always its 8-connected
-// raster from a's cell to b's cell (both included), so a thin line is never broken.
+// Cells whose centre lies within width / 2 of the segment a-b (flat ends: nothing beyond a or
+// b), and always its 8-connected raster from a's cell to b's cell (both included), so a thin
+// line is never broken.
 std::vector<CellIndex> cellsOnLine(const GridInfo& info, WorldPoint a, WorldPoint b, double width);
 // Cells whose centre lies in the axis-aligned rectangle spanned by two corners (at least one
 // cell per axis); with filled = false only its one-cell-wide border.
 std::vector<CellIndex> cellsInRect(const GridInfo& info, WorldPoint corner0, WorldPoint corner1,
                                    bool filled = true);
-// Cells whose centre lies inside the polygon (even-odd rule), and always the cells holding its
-// vertices. Fewer than 3 vertices: those cells only.
+// Cells whose centre lies inside the polygon (even-odd rule); when there is none (fewer than 3
+// vertices, or a polygon smaller than a cell), the cells holding its vertices.
 std::vector<CellIndex> cellsInPolygon(const GridInfo& info, std::span<const WorldPoint> polygon);
 
 // Sets every cell to `value` (100 occupied, -100 free, 0 drops the edit).
