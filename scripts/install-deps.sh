@@ -11,7 +11,9 @@ PACKAGES=(
   qml6-module-qtquick qml6-module-qtquick-controls qml6-module-qtquick-layouts
   qml6-module-qtquick-window qml6-module-qtquick-templates qml6-module-qtquick-dialogs
   qml6-module-qtqml-workerscript qml6-module-qttest
+  qml6-module-qt-labs-folderlistmodel
   dpkg-dev file valgrind
+  librsvg2-bin
 )
 
 missing=()
