@@ -13,7 +13,7 @@ PACKAGES=(
   qml6-module-qtqml-workerscript qml6-module-qttest
   qml6-module-qt-labs-folderlistmodel
   dpkg-dev file valgrind
-  librsvg2-bin
+  librsvg2-bin appstream desktop-file-utils
 )
 
 missing=()
