@@ -151,9 +151,12 @@ int main(int argc, char** argv) {
         std::printf("wall           %.2f s\n", wall);
         std::printf("cpu            %.2f s\n", cpu);
         std::printf("peak rss       %.1f MB\n", peakRssMb());
-        std::printf("map            %d x %d cells, %zu distinct tiles (%.1f MB)\n", g.width(),
-                    g.height(), mapper.distinctTiles(),
-                    static_cast<double>(mapper.mapBytes()) / (1024.0 * 1024.0));
+        std::printf(
+            "map            %d x %d cells, %zu distinct tiles (%.1f MB) over all particles, "
+            "%zu tiles in the best particle's map\n",
+            g.width(), g.height(), mapper.distinctTiles(),
+            static_cast<double>(mapper.mapBytes()) / (1024.0 * 1024.0),
+            mapper.particleTiles(mapper.bestParticle()));
 
         if (evaluate) {
             const std::vector<LaserScan> ref = readCarmenScans(reference, copts);
