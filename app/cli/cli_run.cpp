@@ -303,17 +303,16 @@ int runRun(int argc, char** argv) {
     const double sensor = metrics["sensor_seconds"].get<double>();
     metrics["realtime_factor"] = wall > 0 ? sensor / wall : 0.0;
     if (sim) {
-        const auto t0 = std::chrono::steady_clock::now();
         nlohmann::json acc = nlohmann::json::object();
         acc["end"] =
             accuracyJson(computeMapAccuracy(merged.m, sim->groundTruth(), *mapFrameInWorld(*sim)));
         if (before_edits) acc["before_edits"] = accuracyJson(*before_edits);
         if (after_edits) acc["after_edits"] = accuracyJson(*after_edits);
         metrics["accuracy"] = std::move(acc);
-        eval_seconds +=
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
+    // Scoring during the run (before / after edits) is inside wall_seconds; mapping alone:
     metrics["evaluation_seconds"] = eval_seconds;
+    metrics["mapping_wall_seconds"] = wall - eval_seconds;
     if (player) {
         const EditLayer none(final_update.robot->info().resolution);
         metrics["edits_file"] = player->script().file;
