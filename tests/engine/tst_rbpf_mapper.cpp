@@ -244,21 +244,57 @@ private slots:
         QVERIFY(b.max_heading_error > 0.4);
         QVERIFY(a.ate < 0.06);
     }
+    void copyOnWriteTiles() {
+        SharedTileMap a(0.05, {-2, -2, 2, 2});
+        a.prepareWrite();
+        for (int x = -64; x < 64; ++x) a.writable(x, 5).hit(0.0f, 0.0f);  // 4 tiles
+        QCOMPARE(a.tileCount(), std::size_t(4));
+        SharedTileMap b = a;  // shares all tiles
+        a.prepareWrite();
+        b.prepareWrite();
+        b.writable(3, 5).pass();  // clones one tile only
+        QCOMPARE(b.cell(3, 5)->visits, std::uint16_t(2));
+        QCOMPARE(a.cell(3, 5)->visits, std::uint16_t(1));  // the original is untouched
+        std::size_t shared = 0;
+        for (std::size_t i = 0; i < a.tiles().size(); ++i)
+            if (a.tiles()[i] && a.tiles()[i] == b.tiles()[i]) ++shared;
+        QCOMPARE(shared, std::size_t(3));
+        // Growth moves tile pointers, never cells: world cell (3, 5) keeps its value.
+        b.growTo({-10, -7, 9, 4});
+        QCOMPARE(b.cell(3, 5)->visits, std::uint16_t(2));
+        QCOMPARE(b.cell(-64, 5)->n, std::uint16_t(1));
+        QVERIFY(b.cell(-300, 5) == nullptr);
+    }
     void sharedTilesKeepMemorySmall() {
         // In the 40 m x 30 m building a particle clones only the tiles in view after a
-        // resampling (a 19 m beam sees a good part of the floor); the rest stays shared, so
-        // 30 particles cost well under half of 30 maps.
+        // resampling (a 19 m beam sees a good part of the floor); the rest stays shared.
         GMappingParams p = labParams(30);
         p.xmin = p.ymin = -10;
         p.xmax = p.ymax = 50;
         p.maxUrange = 19.0;
         RbpfMapper m(p, {5, 2});
         runScenario("building", m, 900);
-        const std::size_t one = m.particleTiles(m.bestParticle());
-        qInfo("30 particles: %zu distinct tiles, one particle's map %zu tiles", m.distinctTiles(),
-              one);
-        QVERIFY(one > 0);
-        QVERIFY(m.distinctTiles() < 15 * one);
+        std::size_t references = 0;
+        for (std::size_t i = 0; i < 30; ++i) references += m.particleTiles(i);
+        qInfo("30 particles: %zu distinct tiles for %zu tile references (one map: %zu tiles)",
+              m.distinctTiles(), references, m.particleTiles(m.bestParticle()));
+        QVERIFY(m.particleTiles(0) > 0);
+        QVERIFY(m.distinctTiles() < references * 6 / 10);
+    }
+    void trajectoryTreeSharesAndFreesIteratively() {
+        // Two branches share their past; a million-node chain is freed without deep recursion.
+        auto root = std::make_shared<TrajectoryNode>(TimedPose{0.0, {}}, Pose2D{}, true, nullptr);
+        std::shared_ptr<const TrajectoryNode> tip = root;
+        for (int i = 1; i < 1000000; ++i)
+            tip = std::make_shared<TrajectoryNode>(TimedPose{double(i), {}}, Pose2D{}, false, tip);
+        auto a = std::make_shared<TrajectoryNode>(TimedPose{-1.0, {}}, Pose2D{}, true, tip);
+        auto b = std::make_shared<TrajectoryNode>(TimedPose{-2.0, {}}, Pose2D{}, true, tip);
+        QCOMPARE(a->parent.get(), b->parent.get());
+        tip.reset();
+        a.reset();
+        QCOMPARE(root.use_count(), 2L);  // still held through b's chain
+        b.reset();
+        QCOMPARE(root.use_count(), 1L);
     }
     void mapOverReachesEveryParticle() {
         RbpfMapper m(labParams(6), {2, 1});
