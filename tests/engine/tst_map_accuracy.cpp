@@ -1,6 +1,8 @@
 // Map accuracy against ground truth: tolerance, seen area, free-space agreement, geometry.
 #include <QtTest>
 
+#include <numbers>
+
 #include "eval/map_accuracy.h"
 #include "merge/merge_rule.h"
 
@@ -121,6 +123,23 @@ private slots:
         QVERIFY2(a.precision > 0.95, qPrintable(QString::number(a.precision)));
         // Without the frame the map lies 10 and 5 cells off: far from the walls.
         QVERIFY(computeMapAccuracy(coarse, gt).f1 < 0.5);
+    }
+    void rotatedMapFrame() {
+        // The map frame turned 90 deg: map (x, y) is truth (2 - y, x).
+        const OccupancyGrid gt = room(kInfo);
+        const Pose2D map_in_truth{2.0, 0.0, std::numbers::pi / 2};
+        const GridInfo mi{0.05, 0.0, 0.0, 30, 40};
+        OccupancyGrid map(mi, kUnknown);
+        for (int y = 0; y < mi.height; ++y)
+            for (int x = 0; x < mi.width; ++x) {
+                const Pose2D t = map_in_truth.compose({mi.cellCenterX(x), mi.cellCenterY(y), 0});
+                map.set(x, y, gt.valueAtWorld(t.x, t.y));
+            }
+        const MapAccuracy a = computeMapAccuracy(map, gt, map_in_truth);
+        QCOMPARE(a.f1, 1.0);
+        QCOMPARE(a.free_agreement, 1.0);
+        const double unaligned = computeMapAccuracy(map, gt).f1;
+        QVERIFY2(unaligned < 0.9, qPrintable(QString::number(unaligned)));
     }
     void operatorFreedCountsAsFree() {
         const OccupancyGrid gt = room(kInfo);
