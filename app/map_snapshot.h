@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "eval/map_accuracy.h"
 #include "grid/dirty_tiles.h"
 #include "grid/occupancy_grid.h"
 #include "merge/edit_layer.h"
@@ -29,6 +30,8 @@ struct MapSnapshot {
     std::uint64_t edits_revision = 0;  // revision of the last edit layer the merger had
     MapperHealth health;
     double progress = 0.0;
+    // Accuracy of the merged map M against the scenario's ground truth (simulations only).
+    std::optional<MapAccuracy> accuracy;
 };
 
 using MapSnapshotPtr = std::shared_ptr<const MapSnapshot>;

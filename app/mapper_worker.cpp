@@ -4,11 +4,13 @@
 #include <exception>
 
 #include "pipeline/mapping_pipeline.h"
+#include "sources/simulator_source.h"
 
 namespace augmap {
 namespace {
 constexpr int kTileSize = 256;
 constexpr qint64 kTickBudgetMs = 15;  // keep the worker's event loop responsive to edits
+constexpr std::size_t kMaxLiveAccuracyCells = 4'000'000;
 }  // namespace
 
 MapperWorker::MapperWorker() : m_timer(this) {
@@ -150,6 +152,12 @@ void MapperWorker::emitSnapshot(MapUpdate&& u) {
     s->edits_revision = m_edits_revision;
     s->health = u.health;
     s->progress = u.progress;
+    // Live accuracy when the source knows the truth; skipped on huge maps to keep the cycle short.
+    if (const auto* sim = dynamic_cast<const SimulatorSource*>(&m_pipeline->source());
+        sim && u.navigation && u.navigation->info().cellCount() <= kMaxLiveAccuracyCells) {
+        if (const std::optional<Pose2D> frame = mapFrameInWorld(*sim))
+            s->accuracy = computeMapAccuracy(*u.navigation, sim->groundTruth(), *frame);
+    }
     m_prev_robot = u.robot;
     m_prev_merged = u.merged;
     emit snapshotReady(std::move(s));

@@ -43,6 +43,12 @@ class SessionController : public QObject {
     Q_PROPERTY(double neff READ neff NOTIFY latestChanged)
     Q_PROPERTY(int resamples READ resamples NOTIFY latestChanged)
     Q_PROPERTY(double matchScore READ matchScore NOTIFY latestChanged)
+    // Accuracy of the merged map against the scenario's ground truth (when it has one).
+    Q_PROPERTY(bool hasAccuracy READ hasAccuracy NOTIFY latestChanged)
+    Q_PROPERTY(double f1 READ f1 NOTIFY latestChanged)
+    Q_PROPERTY(double precision READ precision NOTIFY latestChanged)
+    Q_PROPERTY(double recall READ recall NOTIFY latestChanged)
+    Q_PROPERTY(double freeAgreement READ freeAgreement NOTIFY latestChanged)
     Q_PROPERTY(bool viewIsLatest READ viewIsLatest NOTIFY viewSnapshotChanged)
     // Edit revision that the newest merged map H carries.
     Q_PROPERTY(quint64 latestEditsRevision READ latestEditsRevision NOTIFY latestChanged)
@@ -96,6 +102,13 @@ public:
     int resamples() const { return m_latest ? m_latest->health.resamples : 0; }
     double matchScore() const { return m_latest ? m_latest->health.match_score : 0.0; }
     bool viewIsLatest() const { return m_view == m_latest; }
+    bool hasAccuracy() const { return m_latest && m_latest->accuracy; }
+    double f1() const { return hasAccuracy() ? m_latest->accuracy->f1 : 0.0; }
+    double precision() const { return hasAccuracy() ? m_latest->accuracy->precision : 0.0; }
+    double recall() const { return hasAccuracy() ? m_latest->accuracy->recall : 0.0; }
+    double freeAgreement() const {
+        return hasAccuracy() ? m_latest->accuracy->free_agreement : 0.0;
+    }
     quint64 acknowledgedRevision() const { return m_acked; }
     quint64 latestEditsRevision() const { return m_latest ? m_latest->edits_revision : 0; }
     int lastSentCount() const { return m_last_sent; }

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "edit/edit_tools.h"
 #include "edit_layer_model.h"
 #include "grid/line_raster.h"
 #include "session_controller.h"
@@ -27,11 +28,13 @@ namespace {
 // The nodes under the item's root, in a fixed order.
 enum ChildIndex { kMapTransform = 0, kGridLines = 1 };
 enum MapChild { kTileParent = 0, kTrajectory = 1, kScan = 2, kRobot = 3 };
+constexpr int kPreview = 2;  // root child: the drag tool's outline (GPU scene graph only)
 
 const QColor kTrajectoryColour(255, 143, 0);
 const QColor kScanColour(229, 57, 53);
 const QColor kRobotColour(46, 125, 50);
 const QColor kGridLineColour(120, 144, 156, 110);
+const QColor kPreviewColour(255, 111, 0);
 
 QSGGeometryNode* makeGeometryNode(QSGGeometry::DrawingMode mode, QColor colour) {
     auto* node = new QSGGeometryNode;
@@ -102,6 +105,21 @@ void TileGridItem::setTool(Tool t) {
     if (m_tool == t) return;
     m_tool = t;
     emit toolChanged();
+}
+
+void TileGridItem::setBrushRadius(double r) {
+    r = std::clamp(r, 0.0, 5.0);
+    if (r == m_brush_radius) return;
+    m_brush_radius = r;
+    emit toolChanged();
+}
+
+void TileGridItem::setDisplayMode(DisplayMode m) {
+    if (m == m_display_mode) return;
+    m_display_mode = m;
+    m_all_dirty = true;  // every tile changes colour
+    emit displayModeChanged();
+    update();
 }
 
 void TileGridItem::setViewScale(double s) {
@@ -281,27 +299,86 @@ int TileGridItem::cursorEdit() const {
 }
 
 bool TileGridItem::applyToolToCell(CellIndex c) {
-    if (!m_snapshot || !edits() || !m_snapshot->merged->info().contains(c)) return false;
-    const GridInfo& info = m_snapshot->merged->info();
-    const WorldCell w = info.toWorldCell(c);
-    const int u = edits()->layer().get(w);
-    const int g = m_snapshot->robot->at(c);
-    const bool robot_occupied = g >= kOccupiedThreshold;
-    if (m_tool == Tool::Add) {
-        // Free or unknown cells (and cells I deleted) become occupied.
-        if (u == kEditOccupied || (robot_occupied && u == kEditNone)) return false;
-        return edits()->setCell(w, kEditOccupied);
+    EditLayerModel* model = strokeModel();
+    if (!m_snapshot || !model || !m_snapshot->merged->info().contains(c)) return false;
+    const OccupancyGrid& robot = *m_snapshot->robot;
+    const GridInfo& info = robot.info();
+    const EditLayer& current = model->layer();
+    std::vector<CellIndex> cells{c};
+    if (m_brush_radius > 0.0)
+        cells = cellsInDisc(info, {info.cellCenterX(c.x), info.cellCenterY(c.y)}, m_brush_radius);
+    std::vector<EditChange> changes;
+    switch (m_tool) {
+        case Tool::Add:  // free or unknown cells become occupied (and my deletions are dropped)
+            for (const CellIndex& k : cells) {
+                const auto one =
+                    tileAddChanges(robot, {info.cellCenterX(k.x), info.cellCenterY(k.y)}, current);
+                changes.insert(changes.end(), one.begin(), one.end());
+            }
+            break;
+        case Tool::Delete:  // occupied cells become free (and my additions are dropped)
+            changes = eraseChanges(robot, cells, current);
+            break;
+        case Tool::Keepout:  // paints the zone; with Shift held, erases it
+            changes =
+                paintChanges(info, cells, m_erase_modifier ? kEditNone : kEditOccupied, current);
+            break;
+        default:
+            return false;
     }
-    if (m_tool == Tool::Delete) {
-        if (u == kEditOccupied && !robot_occupied) return edits()->setCell(w, kEditNone);
-        if (robot_occupied && u != kEditFree) return edits()->setCell(w, kEditFree);
-        return false;
+    bool changed = false;
+    for (const EditChange& e : changes) changed |= model->setCell(e.cell, e.value);
+    return changed;
+}
+
+bool TileGridItem::isDragTool() const {
+    return m_tool == Tool::Line || m_tool == Tool::Rect || m_tool == Tool::Erase ||
+           m_tool == Tool::Revert || m_tool == Tool::Pose;
+}
+
+int TileGridItem::applyDrag(double x0, double y0, double x1, double y1, bool alternate) {
+    if (!m_snapshot || !m_session || !isDragTool()) return 0;
+    const OccupancyGrid& robot = *m_snapshot->robot;
+    const GridInfo& info = robot.info();
+    const QPointF a = itemToWorld({x0, y0}), b = itemToWorld({x1, y1});
+    const WorldPoint p0{a.x(), a.y()}, p1{b.x(), b.y()};
+    if (m_tool == Tool::Pose) {
+        // Press at the robot's real position, drag towards its heading (a short drag keeps it).
+        const double theta = std::hypot(x1 - x0, y1 - y0) >= 5.0
+                                 ? std::atan2(b.y() - a.y(), b.x() - a.x())
+                                 : m_snapshot->pose.theta;
+        m_session->correctPose(a.x(), a.y(), theta);
+        return 1;
     }
-    if (m_tool == Tool::Keepout) {
-        // Paints the keepout zone; with Shift held, erases it.
-        return m_session->keepoutLayer()->setCell(w, m_erase_modifier ? kEditNone : kEditOccupied);
+    EditLayerModel* model = m_session->editLayer();
+    const EditLayer& current = model->layer();
+    std::vector<EditChange> changes;
+    if (m_tool == Tool::Line)
+        changes = lineChanges(info, p0, p1, std::max(info.resolution, 2.0 * m_brush_radius),
+                              kEditOccupied, current);
+    else if (m_tool == Tool::Rect)
+        changes = rectangleChanges(info, p0, p1, kEditOccupied, !alternate, current);
+    else if (m_tool == Tool::Erase)
+        changes = eraseRectChanges(robot, p0, p1, current);
+    else
+        changes = revertRectChanges(info, p0, p1, current);
+    return model->applyChanges(changes);
+}
+
+std::vector<QPointF> TileGridItem::previewSegments() const {
+    if (!m_dragging) return {};
+    const QPointF a = m_drag_start, b = m_drag_end;
+    if (m_tool == Tool::Line) return {a, b};
+    if (m_tool == Tool::Pose) {
+        const QPointF delta = b - a;
+        const double len = std::hypot(delta.x(), delta.y());
+        if (len < 1.0)
+            return {a + QPointF(-6, 0), a + QPointF(6, 0), a + QPointF(0, -6), a + QPointF(0, 6)};
+        const QPointF u = delta / len, n(-u.y(), u.x());
+        return {a, b, b, b - u * 10 + n * 6, b, b - u * 10 - n * 6};
     }
-    return false;
+    const QPointF c(b.x(), a.y()), e(a.x(), b.y());
+    return {a, c, c, b, b, e, e, a};
 }
 
 bool TileGridItem::applyToolAt(double x, double y) {
@@ -332,6 +409,10 @@ void TileGridItem::mousePressEvent(QMouseEvent* e) {
     m_last_pos = e->position();
     if (m_tool == Tool::Pan || e->button() != Qt::LeftButton) {
         m_panning = true;
+    } else if (isDragTool() && m_snapshot) {
+        m_dragging = true;
+        m_drag_start = m_drag_end = e->position();
+        update();
     } else if (strokeModel() && m_snapshot) {
         m_painting = true;
         m_erase_modifier = e->modifiers().testFlag(Qt::ShiftModifier);
@@ -347,6 +428,9 @@ void TileGridItem::mouseMoveEvent(QMouseEvent* e) {
     if (m_panning) {
         const QPointF delta = e->position() - m_last_pos;
         panBy(-delta.x(), -delta.y());
+    } else if (m_dragging) {
+        m_drag_end = e->position();
+        update();
     } else if (m_painting) {
         const QPoint c = cellAtItemPoint(e->position().x(), e->position().y());
         const CellIndex cell{c.x(), c.y()};
@@ -360,6 +444,12 @@ void TileGridItem::mouseMoveEvent(QMouseEvent* e) {
 
 void TileGridItem::mouseReleaseEvent(QMouseEvent* e) {
     if (m_painting && strokeModel()) strokeModel()->endStroke();
+    if (m_dragging) {
+        m_dragging = false;
+        applyDrag(m_drag_start.x(), m_drag_start.y(), e->position().x(), e->position().y(),
+                  e->modifiers().testFlag(Qt::ShiftModifier));
+        update();
+    }
     m_painting = m_panning = false;
     e->accept();
 }
@@ -440,6 +530,7 @@ QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
             m_map_transform->appendChildNode(
                 makeGeometryNode(QSGGeometry::DrawTriangles, kRobotColour));
             root->appendChildNode(makeGeometryNode(QSGGeometry::DrawLines, kGridLineColour));
+            root->appendChildNode(makeGeometryNode(QSGGeometry::DrawLines, kPreviewColour));
         }
         m_all_dirty = true;
         m_overlay_dirty = true;
@@ -486,7 +577,8 @@ QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
             m_tile_dirty[i] = 0;
             const CellRect r = layout.tileRect(tx, ty);
             Tile*& tile = m_tiles[i];
-            QSGTexture* tex = window()->createTextureFromImage(renderTile(g, h, layer, r, keepout));
+            QSGTexture* tex = window()->createTextureFromImage(
+                renderTile(g, h, layer, r, keepout, static_cast<TileMode>(m_display_mode)));
             tex->setFiltering(QSGTexture::Nearest);
             if (!tile) {
                 // A node enters the tree with its texture (the software renderer needs one).
@@ -572,6 +664,7 @@ QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
             setPoints(static_cast<QSGGeometryNode*>(m_map_transform->childAtIndex(kRobot)), robot);
         }
         setPoints(static_cast<QSGGeometryNode*>(root->childAtIndex(kGridLines)), lines);
+        setPoints(static_cast<QSGGeometryNode*>(root->childAtIndex(kPreview)), previewSegments());
     } else {
         // One item-sized image, painted through the same transform.
         const QSize size(std::max(1, static_cast<int>(width())),

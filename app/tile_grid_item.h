@@ -27,6 +27,10 @@ class TileGridItem : public QQuickItem {
     Q_PROPERTY(
         augmap::SessionController* session READ session WRITE setSession NOTIFY sessionChanged)
     Q_PROPERTY(Tool tool READ tool WRITE setTool NOTIFY toolChanged)
+    // Brush radius in metres (0: one cell); also half the width of the line tool.
+    Q_PROPERTY(double brushRadius READ brushRadius WRITE setBrushRadius NOTIFY toolChanged)
+    Q_PROPERTY(
+        DisplayMode displayMode READ displayMode WRITE setDisplayMode NOTIFY displayModeChanged)
     Q_PROPERTY(double scale READ viewScale WRITE setViewScale NOTIFY viewChanged)  // px per cell
     Q_PROPERTY(double viewX READ viewX WRITE setViewX NOTIFY viewChanged)  // world x at the left
     Q_PROPERTY(double viewY READ viewY WRITE setViewY NOTIFY viewChanged)  // world y at the bottom
@@ -46,8 +50,14 @@ class TileGridItem : public QQuickItem {
     Q_PROPERTY(int tileUploads READ tileUploads NOTIFY tileUploadsChanged)
 
 public:
-    enum class Tool { Pan, Add, Delete, Keepout };
+    // Pan; Add / Delete / Keepout paint with the brush; Line, Rect, Erase (a region: robot
+    // obstacles in it become free), Revert (a region: my edits in it dropped) act on a dragged
+    // segment or rectangle; Pose sets the robot's real pose (press at it, drag towards its
+    // heading).
+    enum class Tool { Pan, Add, Delete, Keepout, Line, Rect, Erase, Revert, Pose };
     Q_ENUM(Tool)
+    enum class DisplayMode { Merged, Robot, Difference };
+    Q_ENUM(DisplayMode)
 
     explicit TileGridItem(QQuickItem* parent = nullptr);
     ~TileGridItem() override;
@@ -56,6 +66,10 @@ public:
     void setSession(SessionController* s);
     Tool tool() const { return m_tool; }
     void setTool(Tool t);
+    double brushRadius() const { return m_brush_radius; }
+    void setBrushRadius(double r);
+    DisplayMode displayMode() const { return m_display_mode; }
+    void setDisplayMode(DisplayMode m);
     double viewScale() const { return m_scale; }
     void setViewScale(double s);
     double viewX() const { return m_view_x; }
@@ -97,6 +111,10 @@ public:
     Q_INVOKABLE int editValueAt(int cx, int cy) const;
     // Applies the current tool to the cell under item point (x, y) as one undo step.
     Q_INVOKABLE bool applyToolAt(double x, double y);
+    // Applies a drag tool (Line, Rect, Erase, Revert, Pose) from item point (x0, y0) to (x1, y1)
+    // as one undo step; `alternate` is Shift (Rect: outline only). Returns the cells changed
+    // (Pose: 1 when a correction was sent).
+    Q_INVOKABLE int applyDrag(double x0, double y0, double x1, double y1, bool alternate = false);
 
     static constexpr double kZoomStep = 1.25;
     static constexpr double kGridLineScale = 8.0;
@@ -105,6 +123,7 @@ public:
 signals:
     void sessionChanged();
     void toolChanged();
+    void displayModeChanged();
     void viewChanged();
     void mapChanged();
     void cursorChanged();
@@ -127,6 +146,8 @@ private:
     void onEditCells(const std::vector<WorldCell>& cells);
     void updateCursor(const QPointF& p);
     bool applyToolToCell(CellIndex c);
+    bool isDragTool() const;
+    std::vector<QPointF> previewSegments() const;
     void paintLine(CellIndex from, CellIndex to);
     EditLayerModel* edits() const;
     // The layer the current tool paints into (edits, or the keepout zone).
@@ -138,6 +159,10 @@ private:
     QPointer<SessionController> m_session;
     MapSnapshotPtr m_snapshot;
     Tool m_tool = Tool::Add;
+    double m_brush_radius = 0.0;
+    DisplayMode m_display_mode = DisplayMode::Merged;
+    bool m_dragging = false;
+    QPointF m_drag_start, m_drag_end;
     double m_scale = 4.0;
     double m_view_x = 0.0, m_view_y = 0.0;
     bool m_view_initialised = false;

@@ -35,10 +35,28 @@ constexpr QRgb cellColour(int g, int h, int u) {
     return palette::kFree;
 }
 
+// What the tiles show: the merged map H (with edits), the robot's own map G, or H with every
+// cell where it disagrees with G highlighted and the rest faded.
+enum class TileMode { Merged, Robot, Difference };
+
+// Colour of a cell in `mode` (u is the operator's edit; ignored for Robot).
+constexpr QRgb modeColour(TileMode mode, int g, int h, int u) {
+    if (mode == TileMode::Robot) return cellColour(g, g >= kOccupiedThreshold ? 100 : 0, 0);
+    if (mode == TileMode::Merged || u != 0) return cellColour(g, h, u);
+    const bool occ_g = g >= kOccupiedThreshold, occ_h = h >= kOccupiedThreshold;
+    if (occ_h && !occ_g) return palette::kAdded;
+    if (!occ_h && occ_g) return palette::kDeleted;
+    const QRgb c = cellColour(g, h, 0);  // agreement: faded towards white
+    auto fade = [](unsigned v) { return 255u - (255u - v) * 3u / 10u; };
+    return 0xff000000u | (fade((c >> 16) & 0xff) << 16) | (fade((c >> 8) & 0xff) << 8) |
+           fade(c & 0xff);
+}
+
 // The image of cells `rect` of the map (top image row = highest grid row), coloured by
 // cellColour from G, H and the edit layer, keepout cells tinted. G and H share one geometry;
 // either layer may be null.
 QImage renderTile(const OccupancyGrid& robot, const OccupancyGrid& merged, const EditLayer* edits,
-                  const CellRect& rect, const EditLayer* keepout = nullptr);
+                  const CellRect& rect, const EditLayer* keepout = nullptr,
+                  TileMode mode = TileMode::Merged);
 
 }  // namespace augmap

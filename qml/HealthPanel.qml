@@ -28,6 +28,15 @@ Pane {
         Label { text: panel.session.resamples }
         Label { text: qsTr("Match score") }
         Label { text: panel.session.matchScore.toFixed(1) }
+        Label { text: qsTr("F1 vs truth"); visible: panel.session.hasAccuracy }
+        Label {
+            objectName: "f1Label"
+            visible: panel.session.hasAccuracy
+            text: qsTr("%1 (P %2, R %3)").arg(panel.session.f1.toFixed(3))
+                  .arg(panel.session.precision.toFixed(2)).arg(panel.session.recall.toFixed(2))
+        }
+        Label { text: qsTr("Free agreement"); visible: panel.session.hasAccuracy }
+        Label { visible: panel.session.hasAccuracy; text: panel.session.freeAgreement.toFixed(3) }
         Label { text: qsTr("Edits") }
         Label { text: qsTr("%1 (%2 unsent)").arg(panel.session.editLayer.count).arg(panel.session.editLayer.pendingCount) }
     }

@@ -11,6 +11,7 @@ ApplicationWindow {
     width: 1280
     height: 860
     visible: true
+    color: "#546e7a"  // outside the map: clearly not a map colour
     title: session.sourceName.length > 0 ? qsTr("augmap — %1").arg(session.sourceName) : qsTr("augmap")
 
     // Set by main.cpp from the command line.
@@ -19,6 +20,8 @@ ApplicationWindow {
     property string startupMapper: "rbpf"
     property bool autoStart: true
 
+    // merged | robot | side (robot left, merged right) | difference
+    property string viewMode: "merged"
     readonly property SessionController session: sessionController
     readonly property TileGridItem grid: tileGrid
 
@@ -95,6 +98,11 @@ ApplicationWindow {
             Action { text: qsTr("Initial view (10 m)"); shortcut: "Ctrl+0"; onTriggered: tileGrid.resetView() }
             Action { text: qsTr("&Acquire map"); shortcut: "Ctrl+R"; onTriggered: sessionController.acquireMap() }
             Action { text: qsTr("&Live view"); checkable: true; checked: sessionController.liveView; onTriggered: sessionController.liveView = checked }
+            MenuSeparator {}
+            Action { text: qsTr("Merged map"); checkable: true; checked: window.viewMode === "merged"; onTriggered: window.viewMode = "merged" }
+            Action { text: qsTr("Robot map only"); checkable: true; checked: window.viewMode === "robot"; onTriggered: window.viewMode = "robot" }
+            Action { text: qsTr("Robot and merged side by side"); checkable: true; checked: window.viewMode === "side"; onTriggered: window.viewMode = "side" }
+            Action { text: qsTr("Difference overlay"); shortcut: "Ctrl+D"; checkable: true; checked: window.viewMode === "difference"; onTriggered: window.viewMode = "difference" }
         }
         Menu {
             title: qsTr("&Robot")
@@ -119,11 +127,36 @@ ApplicationWindow {
     }
 
     TileGridItem {
+        id: robotGrid
+        objectName: "robotGrid"
+        visible: window.viewMode === "side"
+        anchors.left: parent.left
+        anchors.top: parent.top
+        anchors.bottom: parent.bottom
+        width: visible ? parent.width / 2 - 1 : 0
+        session: sessionController
+        displayMode: TileGridItem.Robot
+        tool: TileGridItem.Pan
+        // The same view as the editable grid.
+        scale: tileGrid.scale
+        viewX: tileGrid.viewX
+        viewY: tileGrid.viewY
+        Label { text: qsTr("robot map"); anchors.left: parent.left; anchors.top: parent.top; anchors.margins: 6; color: "#555" }
+    }
+    Rectangle { visible: robotGrid.visible; x: robotGrid.width; width: 2; height: parent.height; color: "#607d8b" }
+
+    TileGridItem {
         id: tileGrid
         objectName: "tileGrid"
-        anchors.fill: parent
+        anchors.left: robotGrid.visible ? robotGrid.right : parent.left
+        anchors.leftMargin: robotGrid.visible ? 2 : 0
+        anchors.right: parent.right
+        anchors.top: parent.top
+        anchors.bottom: parent.bottom
         session: sessionController
         focus: true
+        displayMode: window.viewMode === "robot" ? TileGridItem.Robot
+                     : window.viewMode === "difference" ? TileGridItem.Difference : TileGridItem.Merged
 
         Label {
             anchors.centerIn: parent

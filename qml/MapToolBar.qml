@@ -9,8 +9,10 @@ ToolBar {
     required property SessionController session
     required property TileGridItem grid
 
-    RowLayout {
-        anchors.fill: parent
+    // Wraps onto a second row when the window is narrow.
+    Flow {
+        id: flow
+        width: parent.width
         spacing: 2
 
         ToolButtonText {
@@ -75,6 +77,62 @@ ToolBar {
             ButtonGroup.group: tools
             checked: bar.grid.tool === TileGridItem.Delete
             onClicked: bar.grid.tool = TileGridItem.Delete
+        }
+        ToolButtonText {
+            objectName: "lineTool"
+            text: qsTr("Line")
+            tip: qsTr("Drag a wall or glass pane (width: the brush)")
+            checkable: true
+            ButtonGroup.group: tools
+            checked: bar.grid.tool === TileGridItem.Line
+            onClicked: bar.grid.tool = TileGridItem.Line
+        }
+        ToolButtonText {
+            objectName: "rectTool"
+            text: qsTr("Rect")
+            tip: qsTr("Drag a table or shelf (Shift: outline only)")
+            checkable: true
+            ButtonGroup.group: tools
+            checked: bar.grid.tool === TileGridItem.Rect
+            onClicked: bar.grid.tool = TileGridItem.Rect
+        }
+        ToolButtonText {
+            objectName: "eraseTool"
+            text: qsTr("Erase")
+            tip: qsTr("Drag over chairs, ghosts or noise: the robot's obstacles there become free")
+            checkable: true
+            ButtonGroup.group: tools
+            checked: bar.grid.tool === TileGridItem.Erase
+            onClicked: bar.grid.tool = TileGridItem.Erase
+        }
+        ToolButtonText {
+            objectName: "revertTool"
+            text: qsTr("Revert")
+            tip: qsTr("Drag over cells to drop your edits there (back to the robot's map)")
+            checkable: true
+            ButtonGroup.group: tools
+            checked: bar.grid.tool === TileGridItem.Revert
+            onClicked: bar.grid.tool = TileGridItem.Revert
+        }
+        ToolButtonText {
+            objectName: "poseTool"
+            text: qsTr("Pose")
+            tip: qsTr("Correct the robot's pose: press where it really is, drag towards its heading")
+            checkable: true
+            ButtonGroup.group: tools
+            checked: bar.grid.tool === TileGridItem.Pose
+            onClicked: bar.grid.tool = TileGridItem.Pose
+        }
+        ComboBox {
+            objectName: "brushBox"
+            focusPolicy: Qt.NoFocus
+            implicitWidth: 92
+            readonly property var radii: [0, 0.05, 0.1, 0.25, 0.5]
+            model: [qsTr("1 cell"), qsTr("r 5 cm"), qsTr("r 10 cm"), qsTr("r 25 cm"), qsTr("r 50 cm")]
+            currentIndex: Math.max(0, radii.indexOf(bar.grid.brushRadius))
+            onActivated: index => bar.grid.brushRadius = radii[index]
+            ToolTip.visible: hovered
+            ToolTip.text: qsTr("Brush size")
         }
         ToolButtonText {
             objectName: "keepoutTool"
@@ -143,7 +201,8 @@ ToolBar {
         }
         ProgressBar {
             objectName: "progressBar"
-            Layout.preferredWidth: 120
+            width: 120
+            anchors.verticalCenter: undefined
             from: 0
             to: 1
             value: bar.session.progress
@@ -151,6 +210,5 @@ ToolBar {
             ToolTip.text: qsTr("%1 % of the source").arg(Math.round(bar.session.progress * 100))
             HoverHandler {}
         }
-        Item { Layout.fillWidth: true }
     }
 }

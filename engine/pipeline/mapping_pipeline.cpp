@@ -76,6 +76,7 @@ MapUpdate MappingPipeline::publish() {
     if (!mr.edited.empty()) m_mapper->mapOver(mr.m, mr.edited);
     u.robot = std::move(g);
     u.merged = std::make_shared<const OccupancyGrid>(std::move(mr.h));
+    u.navigation = std::make_shared<const OccupancyGrid>(std::move(mr.m));
     u.pose = m_mapper->pose();
     u.trajectory = m_prior_trajectory;
     const std::vector<TimedPose> now = m_mapper->trajectory();

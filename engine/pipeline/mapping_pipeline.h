@@ -13,8 +13,9 @@ namespace augmap {
 
 // One published cycle: G from the mapper, M and H from the merger, and what the robot saw.
 struct MapUpdate {
-    std::shared_ptr<const OccupancyGrid> robot;   // G
-    std::shared_ptr<const OccupancyGrid> merged;  // H (operator's view)
+    std::shared_ptr<const OccupancyGrid> robot;       // G
+    std::shared_ptr<const OccupancyGrid> merged;      // H (operator's view)
+    std::shared_ptr<const OccupancyGrid> navigation;  // M (handed back to the mapper)
     Pose2D pose;
     std::vector<TimedPose> trajectory;
     LaserScan last_scan;

@@ -70,6 +70,96 @@ Item {
             compare(session.editLayer.count, count);  // panning never edits
         }
 
+        // Item point of the centre of the first robot cell satisfying pred, or null.
+        function cellPoint(pred) {
+            for (let cy = 2; cy < grid.mapHeight - 2; cy += 2)
+                for (let cx = 2; cx < grid.mapWidth - 2; cx += 2) {
+                    if (!pred(grid.robotValueAt(cx, cy))) continue;
+                    const p = grid.itemPointOfCell(cx, cy);
+                    if (p.x > 20 && p.y > 20 && p.x < grid.width - 20 && p.y < grid.height - 20) return {x: p.x, y: p.y, cx: cx, cy: cy};
+                }
+            return null;
+        }
+
+        function test_lineAndRectAreOneUndoStepEach() {
+            grid.fitMap();
+            grid.scale = grid.scale * 2;
+            const before = session.editLayer.count;
+            const p = cellPoint(g => g >= 0 && g < 20);
+            verify(p !== null);
+            grid.tool = TileGridItem.Line;
+            grid.brushRadius = 0;
+            mouseDrag(grid, p.x, p.y, 60, 0);
+            const afterLine = session.editLayer.count;
+            verify(afterLine - before >= 60 / grid.scale - 1, "one cell per cell along the line: " + (afterLine - before));
+            compare(grid.editValueAt(p.cx, p.cy), 100);
+            grid.tool = TileGridItem.Rect;
+            mouseDrag(grid, p.x, p.y + 20, 30, 30);
+            verify(session.editLayer.count > afterLine + 4);
+            session.editLayer.undo();
+            compare(session.editLayer.count, afterLine);
+            session.editLayer.undo();
+            compare(session.editLayer.count, before);
+        }
+
+        function test_eraseAndRevert() {
+            grid.fitMap();
+            const occ = cellPoint(g => g >= 80);
+            verify(occ !== null);
+            grid.tool = TileGridItem.Erase;
+            compare(grid.applyDrag(occ.x - 8, occ.y - 8, occ.x + 8, occ.y + 8) > 0, true);
+            compare(grid.editValueAt(occ.cx, occ.cy), -100);
+            grid.tool = TileGridItem.Revert;
+            mouseDrag(grid, occ.x - 10, occ.y - 10, 20, 20);
+            compare(grid.editValueAt(occ.cx, occ.cy), 0);
+        }
+
+        function test_brushPaintsADisc() {
+            grid.fitMap();
+            // A free cell with free cells all around it, zoomed in on.
+            const p = cellPoint(g => g >= 0 && g < 20);
+            verify(p !== null);
+            grid.zoomAt(8 / grid.scale, p.x, p.y);
+            let q = null;
+            for (let cy = p.cy; cy < grid.mapHeight - 3 && !q; ++cy)
+                for (let cx = p.cx; cx < grid.mapWidth - 3 && !q; ++cx) {
+                    let ok = true;
+                    for (let dy = -3; dy <= 3 && ok; ++dy)
+                        for (let dx = -3; dx <= 3 && ok; ++dx) {
+                            const g = grid.robotValueAt(cx + dx, cy + dy);
+                            ok = g >= 0 && g < 20 && grid.editValueAt(cx + dx, cy + dy) === 0;
+                        }
+                    const pt = grid.itemPointOfCell(cx, cy);
+                    if (ok && pt.x > 20 && pt.y > 20 && pt.x < grid.width - 20 && pt.y < grid.height - 20) q = pt;
+                }
+            verify(q !== null);
+            grid.tool = TileGridItem.Add;
+            grid.brushRadius = 0.1;  // 2 cells at 5 cm
+            const before = session.editLayer.count;
+            mouseClick(grid, q.x, q.y);
+            const painted = session.editLayer.count - before;
+            verify(painted >= 9 && painted <= 13, "a disc of radius 2 cells: " + painted);
+            grid.brushRadius = 0;
+        }
+
+        function test_poseToolSendsACorrection() {
+            grid.fitMap();
+            grid.tool = TileGridItem.Pose;
+            const spy = Qt.createQmlObject('import QtTest; SignalSpy { signalName: "poseCorrectionRequested" }', root);
+            spy.target = session;
+            mouseDrag(grid, 300, 300, 40, 0);
+            compare(spy.count, 1);
+        }
+
+        function test_displayModes() {
+            grid.displayMode = TileGridItem.Robot;
+            wait(30);
+            grid.displayMode = TileGridItem.Difference;
+            wait(30);
+            grid.displayMode = TileGridItem.Merged;
+            compare(grid.displayMode, TileGridItem.Merged);
+        }
+
         function test_undoRedoButtons() {
             grid.fitMap();
             grid.tool = TileGridItem.Add;
