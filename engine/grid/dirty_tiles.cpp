@@ -25,9 +25,15 @@ void DirtyTiles::markRect(const CellRect& r) {
             m_bits[static_cast<std::size_t>(ty) * m_tx + tx] = true;
 }
 
-void DirtyTiles::markAll() { std::fill(m_bits.begin(), m_bits.end(), true); }
-void DirtyTiles::clear() { std::fill(m_bits.begin(), m_bits.end(), false); }
-bool DirtyTiles::any() const { return std::find(m_bits.begin(), m_bits.end(), true) != m_bits.end(); }
+void DirtyTiles::markAll() {
+    std::fill(m_bits.begin(), m_bits.end(), true);
+}
+void DirtyTiles::clear() {
+    std::fill(m_bits.begin(), m_bits.end(), false);
+}
+bool DirtyTiles::any() const {
+    return std::find(m_bits.begin(), m_bits.end(), true) != m_bits.end();
+}
 bool DirtyTiles::all() const {
     return std::find(m_bits.begin(), m_bits.end(), false) == m_bits.end();
 }

@@ -18,9 +18,8 @@ CellRect CellRect::intersected(const CellRect& o) const {
 
 bool GridInfo::sameGeometry(const GridInfo& o) const {
     const double tol = resolution * 1e-6;
-    return width == o.width && height == o.height &&
-           std::abs(resolution - o.resolution) <= 1e-12 && std::abs(origin_x - o.origin_x) <= tol &&
-           std::abs(origin_y - o.origin_y) <= tol;
+    return width == o.width && height == o.height && std::abs(resolution - o.resolution) <= 1e-12 &&
+           std::abs(origin_x - o.origin_x) <= tol && std::abs(origin_y - o.origin_y) <= tol;
 }
 
 }  // namespace augmap

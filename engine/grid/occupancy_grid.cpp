@@ -33,8 +33,10 @@ OccupancyGrid OccupancyGrid::reembedded(const GridInfo& info, std::int8_t fill) 
         throw std::invalid_argument("OccupancyGrid::reembedded: resolution differs");
     OccupancyGrid out(info, fill, m_dirty.tileSize());
     // Offset of the old grid inside the new one, in whole cells (nearest).
-    const int dx = static_cast<int>(std::lround((m_info.origin_x - info.origin_x) / info.resolution));
-    const int dy = static_cast<int>(std::lround((m_info.origin_y - info.origin_y) / info.resolution));
+    const int dx =
+        static_cast<int>(std::lround((m_info.origin_x - info.origin_x) / info.resolution));
+    const int dy =
+        static_cast<int>(std::lround((m_info.origin_y - info.origin_y) / info.resolution));
     const int x0 = std::max(0, dx), x1 = std::min(info.width, dx + m_info.width);
     if (x1 <= x0) return out;
     for (int y = std::max(0, dy); y < std::min(info.height, dy + m_info.height); ++y) {

@@ -11,8 +11,7 @@ EditLayer::EditLayer(double resolution) : m_resolution(resolution) {
 
 void EditLayer::set(const WorldCell& w, int value) {
     if (!isValidEdit(value))
-        throw EditError("edit value " + std::to_string(value) +
-                        " is not one of 0, 100, -100");
+        throw EditError("edit value " + std::to_string(value) + " is not one of 0, 100, -100");
     if (value == kEditNone)
         m_cells.erase(w);
     else

@@ -11,8 +11,12 @@ inline constexpr std::int8_t kEditNone = 0;
 inline constexpr std::int8_t kEditOccupied = 100;
 inline constexpr std::int8_t kEditFree = -100;
 
-constexpr bool isValidEdit(int u) { return u == kEditNone || u == kEditOccupied || u == kEditFree; }
-constexpr bool isValidOccupancy(int g) { return g >= -1 && g <= 100; }
+constexpr bool isValidEdit(int u) {
+    return u == kEditNone || u == kEditOccupied || u == kEditFree;
+}
+constexpr bool isValidOccupancy(int g) {
+    return g >= -1 && g <= 100;
+}
 
 // One cell's merge result: m goes back to the mapper, h is shown to the operator.
 struct MergedCell {

@@ -30,7 +30,9 @@ void validateRobotMap(const OccupancyGrid& g) {
 
 }  // namespace
 
-void Merger::setEdits(EditLayer u) { m_edits = std::move(u); }
+void Merger::setEdits(EditLayer u) {
+    m_edits = std::move(u);
+}
 
 void Merger::applyChanges(std::span<const EditChange> changes, double resolution) {
     if (!m_edits) m_edits.emplace(resolution);

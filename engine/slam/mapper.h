@@ -13,10 +13,10 @@ namespace augmap {
 // Live health figures of a mapper (a single-hypothesis mapper reports one particle).
 struct MapperHealth {
     int particles = 1;
-    double neff = 1.0;          // effective sample size after the last weight update
-    int resamples = 0;          // resampling events so far
-    double match_score = 0.0;   // scan-match score of the best particle's last scan
-    int map_updates = 0;        // scans integrated into the map
+    double neff = 1.0;         // effective sample size after the last weight update
+    int resamples = 0;         // resampling events so far
+    double match_score = 0.0;  // scan-match score of the best particle's last scan
+    int map_updates = 0;       // scans integrated into the map
 };
 
 // A 2D mapper: takes scans (with the odometry pose at their stamp) and IMU readings, and
