@@ -18,9 +18,10 @@ constexpr const char* kUsage =
     "                 [--threads T] [--mapper rbpf|odometry] [--param NAME=VALUE]... [--quiet]\n"
     "                 [--edits SCRIPT.json]\n"
     "      Maps a simulated scenario or a CARMEN log headless; writes DIR/map.yaml, map.pgm,\n"
-    "      trajectory.txt, metrics.json, robot.png and edited.png. --edits plays an edit\n"
-    "      script (operator actions at sensor times); scenarios report accuracy against\n"
-    "      their ground truth.\n"
+    "      trajectory.txt, metrics.json, robot.png (G, the robot's map) and edited.png (the\n"
+    "      map with the edits in colour). --edits plays an edit script: operator actions at\n"
+    "      sensor times (see engine/edit/edit_script.h); scenarios report accuracy against\n"
+    "      their ground truth in metrics.json.\n"
     "  augmap-cli params      lists the mapper parameters and their defaults\n"
     "  augmap-cli --version\n"
     "exit codes: 0 success, 1 runtime failure, 2 bad input or usage\n";

@@ -324,11 +324,19 @@ int runRun(int argc, char** argv) {
         metrics["edits_in_force_at_end"] =
             editsInForce(player->layer() ? *player->layer() : none, pipeline->merger().edits(),
                          *final_update.robot, *final_update.merged);
-        metrics["edits_checked_after_updates"] = final_update.map_updates - last_edit_publication;
-        metrics["map_after_edits"] = {
-            {"width", map_after_edits.width},
-            {"height", map_after_edits.height},
-            {"origin", {map_after_edits.origin_x, map_after_edits.origin_y}}};
+        if (last_edit_publication > 0) {
+            metrics["edits_checked_after_updates"] =
+                final_update.map_updates - last_edit_publication;
+            metrics["map_after_edits"] = {
+                {"width", map_after_edits.width},
+                {"height", map_after_edits.height},
+                {"origin", {map_after_edits.origin_x, map_after_edits.origin_y}}};
+        }
+        const std::size_t late = player->script().actions.size() - player->actionsApplied();
+        if (late > 0)
+            std::fprintf(stderr,
+                         "warning: %s: %zu actions fall after the end of the run (%.1f s)\n",
+                         player->script().file.c_str(), late, sensor);
     }
 
     try {
