@@ -69,6 +69,18 @@ private slots:
         for (const char* f : {"robot.png", "edited.png", "map.yaml", "metrics.json"})
             QVERIFY2(QFile::exists(out + "/" + f), f);
     }
+    void badScriptIsRejected() {
+        const QString script = m_dir.filePath("bad-edits.json");
+        QFile f(script);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"actions": [{"t": 1, "tool": "line", "from": [0, 0]}]})");
+        f.close();
+        const QString out = m_dir.filePath("bad");
+        const Run r = runCli({"run", "--scenario", "lab", "--edits", script}, out);
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains(script + ": /actions/0/to: is missing"), qPrintable(r.err));
+        QVERIFY(!QFile::exists(out + "/metrics.json"));
+    }
     void editsSurviveGrowth() {
         // Edits at 2 s, one of them beyond the map then; the odometry mapper keeps the run
         // short (about 4 minutes of sensor time) and moves the grid's origin as it grows.
