@@ -3,12 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "grid/line_raster.h"
 
 namespace augmap {
 
 namespace {
+// GMapping's freeCellRatio: the free-side point lies sqrt(2) cells short of the end point, so
+// that it leaves the end cell's 8-neighbourhood even on oblique beams.
+constexpr double kFreeCellRatio = std::numbers::sqrt2;
+
 inline int cellIndex(double v, double inv_res) {
     return static_cast<int>(std::floor(v * inv_res));
 }
@@ -55,7 +60,8 @@ PreparedScan prepareScan(const LaserScan& scan, const GMappingParams& p) {
             out.hit_x.push_back(ex);
             out.hit_y.push_back(ey);
             double fx, fy;
-            toBase((r - p.delta) * ca, (r - p.delta) * sa, &fx, &fy);
+            const double rf = r - p.delta * kFreeCellRatio;
+            toBase(rf * ca, rf * sa, &fx, &fy);
             out.free_x.push_back(fx);
             out.free_y.push_back(fy);
         }

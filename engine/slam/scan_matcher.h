@@ -13,7 +13,7 @@ namespace augmap {
 struct PreparedScan {
     double stamp = 0.0;
     double laser_x = 0.0, laser_y = 0.0;  // laser origin
-    // Matching beams (usable hits, every lskip+1-th): end point and a point one cell short.
+    // Matching beams (usable hits, every lskip+1-th): end point and a point sqrt(2) cells short.
     std::vector<double> hit_x, hit_y, free_x, free_y;
     // Registration beams: end point (cropped at maxUrange) and whether it is an obstacle.
     std::vector<double> end_x, end_y;

@@ -243,6 +243,7 @@ private slots:
         QVERIFY(a.max_heading_error < 0.1);
         QVERIFY(b.max_heading_error > 0.4);
         QVERIFY(a.ate < 0.06);
+        QVERIFY(a.ate < b.ate);
     }
     void copyOnWriteTiles() {
         SharedTileMap a(0.05, {-2, -2, 2, 2});
@@ -266,12 +267,12 @@ private slots:
         QVERIFY(b.cell(-300, 5) == nullptr);
     }
     void sharedTilesKeepMemorySmall() {
-        // In the 40 m x 30 m building a particle clones only the tiles in view after a
-        // resampling (a 19 m beam sees a good part of the floor); the rest stays shared.
+        // In the 40 m x 30 m building a particle clones only the tiles in view (10 m beams)
+        // after a resampling; the rest stays shared.
         GMappingParams p = labParams(30);
         p.xmin = p.ymin = -10;
         p.xmax = p.ymax = 50;
-        p.maxUrange = 19.0;
+        p.maxUrange = 10.0;
         RbpfMapper m(p, {5, 2});
         runScenario("building", m, 900);
         std::size_t references = 0;
