@@ -49,6 +49,7 @@ OccupancyGrid OccupancyGrid::reembedded(const GridInfo& info, std::int8_t fill) 
 DirtyTiles changedTiles(const OccupancyGrid& now, const OccupancyGrid* before, int tile_size) {
     const GridInfo& info = now.m_info;
     DirtyTiles d(info.width, info.height, tile_size);
+    if (before == &now) return d;  // the same grid: nothing changed
     if (!before || !info.sameGeometry(before->m_info)) {
         d.markAll();
         return d;

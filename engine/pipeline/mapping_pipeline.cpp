@@ -65,18 +65,38 @@ void MappingPipeline::installPrior() {
     for (std::size_t i = 0; i < m.m.data().size(); ++i)
         if (m.m.data()[i] >= 0) known.push_back(i);
     m_mapper->mapOver(m.m, known);
+    m_maps_touched = true;
     m_resume.reset();
 }
 
 MapUpdate MappingPipeline::publish() {
     m_last_publish = m_stamp;
     MapUpdate u;
-    auto g = std::make_shared<OccupancyGrid>(m_mapper->map());
-    MergeResult mr = m_merger.merge(*g);
-    if (!mr.edited.empty()) m_mapper->mapOver(mr.m, mr.edited);
-    u.robot = std::move(g);
-    u.merged = std::make_shared<const OccupancyGrid>(std::move(mr.h));
-    u.navigation = std::make_shared<const OccupancyGrid>(std::move(mr.m));
+    // G is rebuilt only when the mapper integrated a scan or took M since the last build, and
+    // merged again only when G or U changed: a quiet cycle republishes the same grids.
+    const int integrated = m_mapper->health().map_updates;
+    if (!m_g || integrated != m_g_updates || m_maps_touched) {
+        m_g = std::make_shared<const OccupancyGrid>(m_mapper->map());
+        m_g_updates = integrated;
+        m_maps_touched = false;
+        m_h.reset();
+    }
+    if (!m_h || m_edits_changed) {
+        MergeResult mr = m_merger.merge(*m_g);
+        // M goes back into the mapper when U changed or scans were integrated since it last did
+        // (they may have worn the forced cells down).
+        if (!mr.edited.empty() && (m_edits_changed || integrated != m_mapover_updates)) {
+            m_mapper->mapOver(mr.m, mr.edited);
+            m_mapover_updates = integrated;
+            m_maps_touched = true;
+        }
+        m_edits_changed = false;
+        m_h = std::make_shared<const OccupancyGrid>(std::move(mr.h));
+        m_m = std::make_shared<const OccupancyGrid>(std::move(mr.m));
+    }
+    u.robot = m_g;
+    u.merged = m_h;
+    u.navigation = m_m;
     u.pose = m_mapper->pose();
     u.trajectory = m_prior_trajectory;
     const std::vector<TimedPose> now = m_mapper->trajectory();

@@ -48,9 +48,13 @@ public:
     double stamp() const { return m_stamp; }
 
     // Replaces U; takes effect at the next publication.
-    void setEdits(EditLayer u) { m_merger.setEdits(std::move(u)); }
+    void setEdits(EditLayer u) {
+        m_merger.setEdits(std::move(u));
+        m_edits_changed = true;
+    }
     void applyEditChanges(std::span<const EditChange> c, double resolution) {
         m_merger.applyChanges(c, resolution);
+        m_edits_changed = true;
     }
     void resetPose(const Pose2D& p) { m_mapper->resetPose(p); }
     // Resumes a saved session: readings before `stamp` are skipped unmapped; at the first scan
@@ -82,6 +86,10 @@ private:
         double stamp = 0.0;
     };
     std::optional<Resume> m_resume;
+    // The last published grids, reused while nothing changed (see publish()).
+    std::shared_ptr<const OccupancyGrid> m_g, m_h, m_m;
+    int m_g_updates = -1, m_mapover_updates = -1;
+    bool m_maps_touched = false, m_edits_changed = true;
     std::vector<TimedPose> m_prior_trajectory;
 };
 

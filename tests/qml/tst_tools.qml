@@ -36,7 +36,7 @@ Item {
 
         function initTestCase() {
             session.startScenario("lab");
-            tryVerify(() => grid.hasMap, 30000);
+            tryVerify(() => grid.hasMap && session.mapUpdates >= 10, 30000);
             session.paused = true;
         }
 
@@ -104,7 +104,7 @@ Item {
 
         function test_eraseAndRevert() {
             grid.fitMap();
-            const occ = cellPoint(g => g >= 80);
+            const occ = cellPoint(g => g >= 60);
             verify(occ !== null);
             grid.tool = TileGridItem.Erase;
             compare(grid.applyDrag(occ.x - 8, occ.y - 8, occ.x + 8, occ.y + 8) > 0, true);
@@ -117,22 +117,23 @@ Item {
         function test_brushPaintsADisc() {
             grid.fitMap();
             // A free cell with free cells all around it, zoomed in on.
-            const p = cellPoint(g => g >= 0 && g < 20);
-            verify(p !== null);
-            grid.zoomAt(8 / grid.scale, p.x, p.y);
-            let q = null;
-            for (let cy = p.cy; cy < grid.mapHeight - 3 && !q; ++cy)
-                for (let cx = p.cx; cx < grid.mapWidth - 3 && !q; ++cx) {
+            let found = null;
+            for (let cy = 4; cy < grid.mapHeight - 4 && !found; ++cy)
+                for (let cx = 4; cx < grid.mapWidth - 4 && !found; ++cx) {
                     let ok = true;
                     for (let dy = -3; dy <= 3 && ok; ++dy)
                         for (let dx = -3; dx <= 3 && ok; ++dx) {
                             const g = grid.robotValueAt(cx + dx, cy + dy);
                             ok = g >= 0 && g < 20 && grid.editValueAt(cx + dx, cy + dy) === 0;
                         }
-                    const pt = grid.itemPointOfCell(cx, cy);
-                    if (ok && pt.x > 20 && pt.y > 20 && pt.x < grid.width - 20 && pt.y < grid.height - 20) q = pt;
+                    if (ok) found = {cx: cx, cy: cy};
                 }
-            verify(q !== null);
+            verify(found !== null);
+            const p = grid.itemPointOfCell(found.cx, found.cy);
+            grid.panBy(p.x - grid.width / 2, p.y - grid.height / 2);
+            grid.zoomAt(8 / grid.scale, grid.width / 2, grid.height / 2);
+            const q = grid.itemPointOfCell(found.cx, found.cy);
+            verify(Math.abs(q.x - grid.width / 2) < 8 && Math.abs(q.y - grid.height / 2) < 8);
             grid.tool = TileGridItem.Add;
             grid.brushRadius = 0.1;  // 2 cells at 5 cm
             const before = session.editLayer.count;
