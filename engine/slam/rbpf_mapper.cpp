@@ -189,6 +189,7 @@ void RbpfMapper::improvePose(Particle& p, const PreparedScan& ps, RbpfRng& rng) 
 }
 
 bool RbpfMapper::addScan(const LaserScan& scan) {
+    m_corrected_pose.reset();
     const PreparedScan ps = prepareScan(scan, m_params);
     ++m_scan_index;
     if (!m_initialized) {
@@ -282,6 +283,7 @@ bool RbpfMapper::addScan(const LaserScan& scan) {
 
 Pose2D RbpfMapper::pose() const {
     if (m_particles.empty()) return m_start_pose;
+    if (m_corrected_pose) return *m_corrected_pose;  // shown at once, before the next scan
     // The last matched pose carried on by odometry (the particle itself carries motion noise).
     const TrajectoryNode* n = m_particles[m_best].node.get();
     const TrajectoryNode* last = n;
@@ -469,6 +471,7 @@ void RbpfMapper::resetPose(const Pose2D& pose) {
     m_weights.assign(m_particles.size(), 1.0 / static_cast<double>(m_particles.size()));
     m_best = 0;
     m_force_update = true;  // match and integrate the next scan from the corrected pose
+    m_corrected_pose = pose;
 }
 
 MapperHealth RbpfMapper::health() const {

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "slam/gmapping_params.h"
@@ -104,6 +105,7 @@ private:
     std::uint64_t m_scan_index = 0;
     bool m_initialized = false;
     bool m_force_update = false;
+    std::optional<Pose2D> m_corrected_pose;  // the operator's pose until the next scan
     Pose2D m_start_pose;
     Pose2D m_last_odom;
     Pose2D m_fused_odom;  // odometry chained with IMU rotations (trajectory nodes)

@@ -57,6 +57,22 @@ private slots:
         QVERIFY(p->mapper().map().valueAtWorld(wx, wy) >= 0);
     }
 
+    void poseCorrectionShowsAtOnce() {
+        for (auto kind :
+             {SourceSpec::MapperKind::Odometry, SourceSpec::MapperKind::ParticleFilter}) {
+            auto p = labPipeline(kind);
+            std::optional<MapUpdate> u;
+            while (!u) u = p->step();
+            const Pose2D corrected{1.25, -0.5, 0.7};
+            p->resetPose(corrected);
+            // The operator sees the marker where they put it, before the next scan arrives.
+            const MapUpdate now = p->publish();
+            QCOMPARE(now.pose.x, corrected.x);
+            QCOMPARE(now.pose.y, corrected.y);
+            QCOMPARE(now.pose.theta, corrected.theta);
+        }
+    }
+
     void resumeContinuesOverTheSavedMap() {
         for (auto kind :
              {SourceSpec::MapperKind::Odometry, SourceSpec::MapperKind::ParticleFilter}) {
