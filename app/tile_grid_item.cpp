@@ -31,7 +31,7 @@ enum MapChild { kTileParent = 0, kTrajectory = 1, kScan = 2, kRobot = 3 };
 constexpr int kPreview = 2;  // root child: the drag tool's outline (GPU scene graph only)
 
 const QColor kTrajectoryColour(255, 143, 0);
-const QColor kScanColour(229, 57, 53);
+const QColor kScanColour(0, 172, 193);  // cyan: never mistaken for deleted (red) cells
 const QColor kRobotColour(46, 125, 50);
 const QColor kGridLineColour(120, 144, 156, 110);
 const QColor kPreviewColour(255, 111, 0);
@@ -365,6 +365,15 @@ int TileGridItem::applyDrag(double x0, double y0, double x1, double y1, bool alt
     return model->applyChanges(changes);
 }
 
+Pose2D TileGridItem::poseFromDrag(double x0, double y0, double x1, double y1) const {
+    // Pressed at the robot's real position, dragged towards its heading (a short drag keeps it).
+    const QPointF a = itemToWorld({x0, y0}), b = itemToWorld({x1, y1});
+    const double theta = std::hypot(x1 - x0, y1 - y0) >= 5.0
+                             ? std::atan2(b.y() - a.y(), b.x() - a.x())
+                             : (m_snapshot ? m_snapshot->pose.theta : 0.0);
+    return {a.x(), a.y(), theta};
+}
+
 std::vector<QPointF> TileGridItem::previewSegments() const {
     if (!m_dragging) return {};
     const QPointF a = m_drag_start, b = m_drag_end;
@@ -375,7 +384,19 @@ std::vector<QPointF> TileGridItem::previewSegments() const {
         if (len < 1.0)
             return {a + QPointF(-6, 0), a + QPointF(6, 0), a + QPointF(0, -6), a + QPointF(0, 6)};
         const QPointF u = delta / len, n(-u.y(), u.x());
-        return {a, b, b, b - u * 10 + n * 6, b, b - u * 10 - n * 6};
+        std::vector<QPointF> out{a, b, b, b - u * 10 + n * 6, b, b - u * 10 - n * 6};
+        // The last scan as it would lie at the candidate pose: line it up with the walls.
+        if (m_snapshot) {
+            const Pose2D move =
+                poseFromDrag(a.x(), a.y(), b.x(), b.y()).compose(m_snapshot->pose.inverse());
+            const double c = std::cos(move.theta), sn = std::sin(move.theta);
+            for (const auto& [x, y] : m_snapshot->scan_points) {
+                const QPointF q = worldToItem(move.x + c * x - sn * y, move.y + sn * x + c * y);
+                out.insert(out.end(), {q + QPointF(-2, -2), q + QPointF(2, 2), q + QPointF(-2, 2),
+                                       q + QPointF(2, -2)});
+            }
+        }
+        return out;
     }
     const QPointF c(b.x(), a.y()), e(a.x(), b.y());
     return {a, c, c, b, b, e, e, a};

@@ -147,6 +147,8 @@ private:
     void updateCursor(const QPointF& p);
     bool applyToolToCell(CellIndex c);
     bool isDragTool() const;
+    // The pose a Pose-tool drag from item point (x0, y0) to (x1, y1) stands for (map frame).
+    Pose2D poseFromDrag(double x0, double y0, double x1, double y1) const;
     std::vector<QPointF> previewSegments() const;
     void paintLine(CellIndex from, CellIndex to);
     EditLayerModel* edits() const;
