@@ -4,6 +4,8 @@
 
 #include <QStandardPaths>
 
+#include <utility>
+
 #include "io/atomic_file.h"
 #include "io/map_picture.h"
 #include "io/map_yaml.h"
@@ -147,6 +149,7 @@ bool SessionController::restoreJournal() {
         m_recoverable = 0;
         emit recoveryChanged();
         m_journal.emplace(journalPath(), replay.resolution);  // go on appending to it
+        m_restoring = true;
         start(std::move(spec));
         m_edits.reset(replay.resolution);
         std::vector<EditChange> changes;
@@ -185,7 +188,12 @@ bool SessionController::journal(const std::vector<EditChange>& changes) {
 void SessionController::start(SourceSpec spec) {
     if (spec.scenario_dirs.empty()) spec.scenario_dirs = m_spec.scenario_dirs;
     if (m_recoverable > 0) discardJournal();  // kept aside as <journal>.1, never overwritten
-    if (!m_journal || m_journal->recovered().records.empty()) m_journal.reset();
+    const bool restoring = std::exchange(m_restoring, false);
+    if (!restoring && m_journal) {
+        // A new run replaces this one: unsaved sent edits stay on disk as <journal>.1.
+        m_journal.reset();
+        if (m_unsaved) discardJournal();
+    }
     m_unsaved = false;
     try {
         std::error_code ec;

@@ -201,6 +201,7 @@ private:
     int m_recoverable = 0;
     QString m_recoverable_source;
     bool m_unsaved = false;
+    bool m_restoring = false;  // the next start() goes on with the restored journal
     QString m_session_file;
     QThread m_thread;
     MapperWorker* m_worker = nullptr;  // lives in m_thread; deleted by its finished signal

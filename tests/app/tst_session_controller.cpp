@@ -94,6 +94,23 @@ private slots:
         QCOMPARE(added, 6);
     }
 
+    void aNewRunKeepsUnsavedEditsAside() {
+        SessionController s;
+        if (s.recoverableEdits() > 0) s.discardJournal();
+        QFile::remove(m_dir.filePath("state/edits.journal.1"));
+        startLab(s);
+        s.editLayer()->applyChanges(someEdits(s, 3, 0));
+        s.sendMap();
+        const EditLayer sent = s.editLayer()->layer();
+        s.startScenario(QStringLiteral("lab"));  // the operator starts over without saving
+        const JournalReplay aside =
+            EditJournal::replay(m_dir.filePath("state/edits.journal.1").toStdString());
+        EditLayer kept(aside.resolution);
+        aside.applyTo(kept);
+        QVERIFY(kept == sent);
+        s.setPaused(true);
+    }
+
     void saveOpenAndResume() {
         const QString file = m_dir.filePath("lab.augmap");
         EditLayer saved(0.05);
