@@ -12,6 +12,9 @@ target_compile_definitions(augmap_test_support INTERFACE
     AUGMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(AUGMAP_TEST_ENV "QT_QPA_PLATFORM=offscreen")
+# Each test keeps its crash journal in a folder of its own in the build tree, never in the
+# user's app data folder (and never shared between tests running in parallel).
+set(AUGMAP_TEST_STATE_ROOT "${CMAKE_BINARY_DIR}/test-state")
 
 # augmap_add_test(<name> LABEL <label> SOURCES <files...> [LIBS <targets...>] [TIMEOUT <s>])
 function(augmap_add_test name)
@@ -24,7 +27,7 @@ function(augmap_add_test name)
         set(T_TIMEOUT 120)
     endif()
     set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT}
-        ENVIRONMENT "${AUGMAP_TEST_ENV}")
+        ENVIRONMENT "${AUGMAP_TEST_ENV};AUGMAP_STATE_DIR=${AUGMAP_TEST_STATE_ROOT}/${name}")
 endfunction()
 
 add_subdirectory(engine)

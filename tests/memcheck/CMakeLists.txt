@@ -11,5 +11,7 @@ add_test(NAME memcheck_app
          COMMAND ${MEMCHECK} $<TARGET_FILE:augmap> --scenario lab --quit-after 6)
 add_test(NAME memcheck_worker
          COMMAND ${MEMCHECK} $<TARGET_FILE:tst_mapper_worker> snapshotsCrossThreadsImmutable badSourceReportsFailure)
-set_tests_properties(memcheck_app memcheck_worker PROPERTIES LABELS memcheck TIMEOUT 600
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+set_tests_properties(memcheck_app PROPERTIES LABELS memcheck TIMEOUT 600
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;AUGMAP_STATE_DIR=${AUGMAP_TEST_STATE_ROOT}/memcheck_app")
+set_tests_properties(memcheck_worker PROPERTIES LABELS memcheck TIMEOUT 600
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;AUGMAP_STATE_DIR=${AUGMAP_TEST_STATE_ROOT}/memcheck_worker")

@@ -7,4 +7,5 @@ add_test(NAME packaging
     COMMAND ${AUGMAP_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh
             ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION}
             ${CMAKE_COMMAND} ${CMAKE_CPACK_COMMAND})
-set_tests_properties(packaging PROPERTIES LABELS packaging TIMEOUT 300)
+set_tests_properties(packaging PROPERTIES LABELS packaging TIMEOUT 300
+    ENVIRONMENT "AUGMAP_STATE_DIR=${AUGMAP_TEST_STATE_ROOT}/packaging")

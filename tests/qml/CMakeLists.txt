@@ -18,5 +18,5 @@ foreach(qml_test IN LISTS AUGMAP_QML_TESTS)
     add_test(NAME qml_${name}
              COMMAND tst_qml_runner -input ${CMAKE_CURRENT_SOURCE_DIR}/${qml_test})
     set_tests_properties(qml_${name} PROPERTIES LABELS qml TIMEOUT 180
-        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_QUICK_CONTROLS_STYLE=Basic")
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_QUICK_CONTROLS_STYLE=Basic;AUGMAP_STATE_DIR=${AUGMAP_TEST_STATE_ROOT}/qml_${name}")
 endforeach()
