@@ -204,6 +204,10 @@ void SessionController::start(SourceSpec spec) {
     }
     m_spec = std::move(spec);
     m_spec.run_id = ++m_run_id;
+    // A new run starts with a clean edit layer and keepout zone (restore and open put theirs
+    // back right after); sent edits of the old run are in the journal kept aside.
+    m_edits.reset(m_edits.layer().resolution());
+    m_keepout.reset(m_keepout.layer().resolution());
     m_latest.reset();
     m_view.reset();
     m_sent_layer.reset();

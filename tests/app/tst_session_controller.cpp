@@ -103,6 +103,7 @@ private slots:
         s.sendMap();
         const EditLayer sent = s.editLayer()->layer();
         s.startScenario(QStringLiteral("lab"));  // the operator starts over without saving
+        QCOMPARE(s.editLayer()->count(), 0);     // a new run starts clean
         const JournalReplay aside =
             EditJournal::replay(m_dir.filePath("state/edits.journal.1").toStdString());
         EditLayer kept(aside.resolution);
