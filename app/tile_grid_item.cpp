@@ -19,10 +19,6 @@
 
 namespace augmap {
 
-struct TileGridItem::Tile {
-    QSGSimpleTextureNode* node = nullptr;
-};
-
 namespace {
 
 // The nodes under the item's root, in a fixed order.
@@ -50,6 +46,15 @@ QSGGeometryNode* makeGeometryNode(QSGGeometry::DrawingMode mode, QColor colour) 
     return node;
 }
 
+// Gives an owning texture node a new texture and deletes the old one.
+void replaceTexture(QSGSimpleTextureNode* node, QSGTexture* texture) {
+    QSGTexture* old = node->texture();
+    node->setOwnsTexture(false);  // setTexture must not delete it while we swap
+    node->setTexture(texture);
+    node->setOwnsTexture(true);
+    delete old;
+}
+
 void setPoints(QSGGeometryNode* node, const std::vector<QPointF>& pts) {
     QSGGeometry* g = node->geometry();
     g->allocate(static_cast<int>(pts.size()));
@@ -69,13 +74,18 @@ TileGridItem::TileGridItem(QQuickItem* parent) : QQuickItem(parent) {
     setClip(true);
 }
 
-TileGridItem::~TileGridItem() {
-    for (Tile* t : m_tiles) delete t;  // the nodes themselves belong to the scene graph
+TileGridItem::~TileGridItem() = default;  // the nodes belong to the scene graph
+
+void TileGridItem::clearTiles(QSGNode* tile_parent) {
+    while (QSGNode* n = tile_parent->firstChild()) {
+        tile_parent->removeChildNode(n);
+        delete n;  // and its texture
+    }
+    m_tiles.clear();
 }
 
 void TileGridItem::releaseResources() {
     // The scene graph deletes our nodes (and their textures) with the window's resources.
-    for (Tile* t : m_tiles) delete t;
     m_tiles.clear();
     m_map_transform = nullptr;
     m_all_dirty = true;
@@ -537,7 +547,6 @@ QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
         window()->rendererInterface()->graphicsApi() == QSGRendererInterface::Software;
     if (!root) {
         root = new QSGNode;
-        for (Tile* t : m_tiles) delete t;
         m_tiles.clear();
         m_map_transform = new QSGTransformNode;
         root->appendChildNode(m_map_transform);
@@ -558,12 +567,7 @@ QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
     }
     QSGNode* tile_parent = m_map_transform->childAtIndex(kTileParent);
     if (!m_snapshot) {
-        while (QSGNode* n = tile_parent->firstChild()) {
-            tile_parent->removeChildNode(n);
-            delete n;
-        }
-        for (Tile* t : m_tiles) delete t;
-        m_tiles.clear();
+        clearTiles(tile_parent);
         return root;
     }
 
@@ -575,12 +579,7 @@ QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
 
     if (m_all_dirty || !info.sameGeometry(m_tile_geometry)) {
         // New geometry: rebuild the tile nodes.
-        while (QSGNode* n = tile_parent->firstChild()) {
-            tile_parent->removeChildNode(n);
-            delete n;
-        }
-        for (Tile* t : m_tiles) delete t;
-        m_tiles.clear();
+        clearTiles(tile_parent);
         m_tile_geometry = info;
         m_tiles_x = (info.width + m_tile_size - 1) / m_tile_size;
         m_tiles_y = (info.height + m_tile_size - 1) / m_tile_size;
@@ -597,25 +596,20 @@ QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
             if (!m_tile_dirty[i]) continue;
             m_tile_dirty[i] = 0;
             const CellRect r = layout.tileRect(tx, ty);
-            Tile*& tile = m_tiles[i];
+            QSGSimpleTextureNode*& tile = m_tiles[i];
             QSGTexture* tex = window()->createTextureFromImage(
                 renderTile(g, h, layer, r, keepout, static_cast<TileMode>(m_display_mode)));
             tex->setFiltering(QSGTexture::Nearest);
             if (!tile) {
                 // A node enters the tree with its texture (the software renderer needs one).
-                tile = new Tile;
-                tile->node = new QSGSimpleTextureNode;
-                tile->node->setFiltering(QSGTexture::Nearest);
-                tile->node->setTexture(tex);
-                tile->node->setOwnsTexture(true);
-                tile->node->setRect(QRectF(r.x0, info.height - r.y1, r.width(), r.height()));
-                tile_parent->appendChildNode(tile->node);
+                tile = new QSGSimpleTextureNode;
+                tile->setFiltering(QSGTexture::Nearest);
+                tile->setTexture(tex);
+                tile->setOwnsTexture(true);
+                tile->setRect(QRectF(r.x0, info.height - r.y1, r.width(), r.height()));
+                tile_parent->appendChildNode(tile);
             } else {
-                QSGTexture* old_tex = tile->node->texture();
-                tile->node->setOwnsTexture(false);
-                tile->node->setTexture(tex);
-                tile->node->setOwnsTexture(true);
-                delete old_tex;
+                replaceTexture(tile, tex);
             }
             ++uploads;
         }
@@ -708,18 +702,16 @@ QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
         painter.end();
         QSGNode* holder = root->childAtIndex(kGridLines);
         auto* node = static_cast<QSGSimpleTextureNode*>(holder->firstChild());
+        QSGTexture* texture = window()->createTextureFromImage(img);
         if (!node) {
             node = new QSGSimpleTextureNode;  // added with its texture: none may be textureless
-            node->setTexture(window()->createTextureFromImage(img));
+            node->setTexture(texture);
             node->setOwnsTexture(true);
             holder->appendChildNode(node);
+        } else {
+            replaceTexture(node, texture);
         }
-        QSGTexture* old_tex = node->texture();
-        node->setOwnsTexture(false);
-        node->setTexture(window()->createTextureFromImage(img));
-        node->setOwnsTexture(true);
         node->setRect(0, 0, size.width(), size.height());
-        delete old_tex;
     }
     m_overlay_dirty = false;
     return root;

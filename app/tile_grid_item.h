@@ -143,6 +143,8 @@ protected:
 
 private:
     void onSnapshot();
+    // Removes the tile nodes (render thread, in updatePaintNode).
+    void clearTiles(QSGNode* tile_parent);
     void onEditCells(const std::vector<WorldCell>& cells);
     void updateCursor(const QPointF& p);
     bool applyToolToCell(CellIndex c);
@@ -157,7 +159,6 @@ private:
     QPointF worldToItem(double wx, double wy) const;
     QPointF itemToWorld(const QPointF& p) const;
 
-    struct Tile;
     QPointer<SessionController> m_session;
     MapSnapshotPtr m_snapshot;
     Tool m_tool = Tool::Add;
@@ -170,7 +171,7 @@ private:
     bool m_view_initialised = false;
 
     // Rendering state (touched in updatePaintNode only, with the GUI thread blocked).
-    std::vector<Tile*> m_tiles;
+    std::vector<QSGSimpleTextureNode*> m_tiles;  // one per tile, owned by the scene graph
     int m_tiles_x = 0, m_tiles_y = 0, m_tile_size = 256;
     GridInfo m_tile_geometry;
     std::vector<char> m_tile_dirty;  // pending re-uploads, set on the GUI thread
