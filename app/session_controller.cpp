@@ -447,64 +447,45 @@ void saveMapOrThrow(const OccupancyGrid& g, const std::filesystem::path& yaml) {
 }
 }  // namespace
 
-bool SessionController::exportMergedMap(const QString& pathOrUrl) {
+bool SessionController::exportWith(const std::function<void()>& write) {
     if (!requireMap("export")) return false;
     try {
-        saveMapOrThrow(currentMerge().m, fsPath(pathOrUrl));
+        write();
         return true;
     } catch (const std::exception& e) {
         setError(QString::fromUtf8(e.what()));
         return false;
     }
+}
+
+bool SessionController::exportMergedMap(const QString& pathOrUrl) {
+    return exportWith([&] { saveMapOrThrow(currentMerge().m, fsPath(pathOrUrl)); });
 }
 
 bool SessionController::exportRobotMap(const QString& pathOrUrl) {
-    if (!requireMap("export")) return false;
-    try {
-        saveMapOrThrow(*m_latest->robot, fsPath(pathOrUrl));
-        return true;
-    } catch (const std::exception& e) {
-        setError(QString::fromUtf8(e.what()));
-        return false;
-    }
+    return exportWith([&] { saveMapOrThrow(*m_latest->robot, fsPath(pathOrUrl)); });
 }
 
 bool SessionController::exportEditLayer(const QString& pathOrUrl) {
-    if (!requireMap("export")) return false;
-    try {
+    return exportWith([&] {
         OccupancyGrid u = m_edits.layer().toGrid(m_latest->robot->info());
         for (auto& v : u.mutableData())
             v = v == kEditOccupied ? 100 : v == kEditFree ? 0 : kUnknown;
         saveMapOrThrow(u, fsPath(pathOrUrl));
-        return true;
-    } catch (const std::exception& e) {
-        setError(QString::fromUtf8(e.what()));
-        return false;
-    }
+    });
 }
 
 bool SessionController::exportKeepoutMask(const QString& pathOrUrl) {
-    if (!requireMap("export")) return false;
-    try {
+    return exportWith([&] {
         OccupancyGrid k = m_keepout.layer().toGrid(m_latest->robot->info());
         for (auto& v : k.mutableData()) v = v == kEditOccupied ? 100 : 0;
         saveMapOrThrow(k, fsPath(pathOrUrl));
-        return true;
-    } catch (const std::exception& e) {
-        setError(QString::fromUtf8(e.what()));
-        return false;
-    }
+    });
 }
 
 bool SessionController::exportMapPicture(const QString& pathOrUrl) {
-    if (!requireMap("export")) return false;
-    try {
-        writeMapPicture(currentMerge().h, fsPath(pathOrUrl), &m_edits.layer());
-        return true;
-    } catch (const std::exception& e) {
-        setError(QString::fromUtf8(e.what()));
-        return false;
-    }
+    return exportWith(
+        [&] { writeMapPicture(currentMerge().h, fsPath(pathOrUrl), &m_edits.layer()); });
 }
 
 void SessionController::correctPose(double x, double y, double theta) {

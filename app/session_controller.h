@@ -8,6 +8,7 @@
 #include <QUrl>
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 
 #include "edit_layer_model.h"
@@ -188,6 +189,8 @@ private:
     void checkJournal();
     void setError(const QString& message);
     bool requireMap(const char* what);
+    // Runs an export once a map exists; an exception becomes lastError. False on failure.
+    bool exportWith(const std::function<void()>& write);
     MergeResult currentMerge() const;
     std::filesystem::path journalPath() const { return m_state_dir / "edits.journal"; }
     std::filesystem::path journalSourcePath() const {
