@@ -6,7 +6,6 @@
 // With a reference log (corrected FLASER poses, e.g. csail-corrected.log.gz) the trajectory is
 // evaluated on the scans paired by identical range content: ATE after a rigid fit and relative
 // errors over pose pairs within 5 m.
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -16,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/process_stats.h"
 #include "eval/trajectory_eval.h"
 #include "slam/rbpf_mapper.h"
 #include "sources/carmen_log_source.h"
@@ -23,19 +23,6 @@
 using namespace augmap;
 
 namespace {
-
-double cpuSeconds() {
-    rusage ru{};
-    getrusage(RUSAGE_SELF, &ru);
-    return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-           static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
-}
-
-double peakRssMb() {
-    rusage ru{};
-    getrusage(RUSAGE_SELF, &ru);
-    return static_cast<double>(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
 
 // Writes the known part of g as a grey-level PNG (north up): occupied black, free white.
 void writePng(const OccupancyGrid& g, const std::string& path) {
@@ -122,7 +109,7 @@ int main(int argc, char** argv) {
         const bool evaluate = !reference.empty();
         std::size_t scans = 0;
         const auto t0 = std::chrono::steady_clock::now();
-        const double cpu0 = cpuSeconds();
+        const double cpu0 = processCpuSeconds();
         while (auto r = src.next()) {
             if (auto* s = std::get_if<LaserScan>(&*r)) {
                 mapper.addScan(*s);
@@ -140,7 +127,7 @@ int main(int argc, char** argv) {
         const OccupancyGrid g = mapper.map();
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double cpu = cpuSeconds() - cpu0;
+        const double cpu = processCpuSeconds() - cpu0;
         const MapperHealth h = mapper.health();
 
         std::printf("log            %s\n", log.c_str());
@@ -150,7 +137,7 @@ int main(int argc, char** argv) {
                     static_cast<unsigned long long>(opts.seed));
         std::printf("wall           %.2f s\n", wall);
         std::printf("cpu            %.2f s\n", cpu);
-        std::printf("peak rss       %.1f MB\n", peakRssMb());
+        std::printf("peak rss       %.1f MB\n", processPeakRssMiB());
         std::printf(
             "map            %d x %d cells, %zu distinct tiles (%.1f MB) over all particles, "
             "%zu tiles in the best particle's map\n",
