@@ -6,8 +6,7 @@
 #include <vector>
 
 #include "eval/map_accuracy.h"
-#include "grid/dirty_tiles.h"
-#include "grid/occupancy_grid.h"
+#include "grid/tiled_grid.h"
 #include "merge/edit_layer.h"
 #include "pipeline/source_spec.h"
 #include "slam/mapper.h"
@@ -16,10 +15,11 @@ namespace augmap {
 
 // Everything the UI draws from one mapper publication. Built once in the worker thread and
 // never modified afterwards: it crosses threads as std::shared_ptr<const MapSnapshot>.
+// G and H are tiled grids that share every unchanged tile with the previous snapshot's, so a
+// snapshot carries only the tiles that changed (TiledGrid::changedSince tells which).
 struct MapSnapshot {
-    std::shared_ptr<const OccupancyGrid> robot;   // G: the best particle's map
-    std::shared_ptr<const OccupancyGrid> merged;  // H: the merger's output for the operator
-    DirtyTiles dirty;  // tiles of H/G that differ from the previous snapshot (all if new geometry)
+    std::shared_ptr<const TiledGrid> robot;   // G: the best particle's map
+    std::shared_ptr<const TiledGrid> merged;  // H: the merger's output for the operator
     Pose2D pose;
     std::shared_ptr<const std::vector<TimedPose>> trajectory;
     std::vector<std::pair<float, float>> scan_points;  // world coordinates of the last scan's hits

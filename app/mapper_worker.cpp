@@ -30,6 +30,8 @@ void MapperWorker::start(SourceSpecPtr spec) {
     }
     m_prev_robot.reset();
     m_prev_merged.reset();
+    m_prev_robot_source.reset();
+    m_prev_merged_source.reset();
     m_edits_revision = 0;
     m_run_id = spec->run_id;
     emit runStarted(QString::fromStdString(m_pipeline->source().description()));
@@ -129,10 +131,16 @@ void MapperWorker::tick() {
 
 void MapperWorker::emitSnapshot(MapUpdate&& u) {
     auto s = std::make_shared<MapSnapshot>();
-    s->dirty = changedTiles(*u.merged, m_prev_merged.get(), kTileSize);
-    s->dirty.unite(changedTiles(*u.robot, m_prev_robot.get(), kTileSize));
-    s->robot = u.robot;
-    s->merged = u.merged;
+    // A quiet cycle republishes the same arrays: the snapshot then shares the same tiled grids.
+    // Otherwise only the tiles that differ from the last snapshot's are copied.
+    auto tiled = [](const std::shared_ptr<const OccupancyGrid>& now,
+                    const std::shared_ptr<const OccupancyGrid>& before_source,
+                    const std::shared_ptr<const TiledGrid>& before) {
+        if (now == before_source && before) return before;
+        return std::make_shared<const TiledGrid>(*now, before.get(), kTileSize);
+    };
+    s->robot = tiled(u.robot, m_prev_robot_source, m_prev_robot);
+    s->merged = tiled(u.merged, m_prev_merged_source, m_prev_merged);
     s->pose = u.pose;
     s->trajectory = std::make_shared<const std::vector<TimedPose>>(std::move(u.trajectory));
     const LaserScan& scan = u.last_scan;
@@ -158,8 +166,10 @@ void MapperWorker::emitSnapshot(MapUpdate&& u) {
         if (const std::optional<Pose2D> frame = mapFrameInWorld(*sim))
             s->accuracy = computeMapAccuracy(*u.navigation, sim->groundTruth(), *frame);
     }
-    m_prev_robot = u.robot;
-    m_prev_merged = u.merged;
+    m_prev_robot = s->robot;
+    m_prev_merged = s->merged;
+    m_prev_robot_source = u.robot;
+    m_prev_merged_source = u.merged;
     emit snapshotReady(std::move(s));
 }
 

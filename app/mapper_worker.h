@@ -59,7 +59,9 @@ private:
     double m_sensor_start = 0.0;
     quint64 m_edits_revision = 0;
     std::uint64_t m_run_id = 0;
-    std::shared_ptr<const OccupancyGrid> m_prev_robot, m_prev_merged;
+    // The grids of the last snapshot, and the pipeline's arrays they were made from.
+    std::shared_ptr<const TiledGrid> m_prev_robot, m_prev_merged;
+    std::shared_ptr<const OccupancyGrid> m_prev_robot_source, m_prev_merged_source;
 };
 
 }  // namespace augmap

@@ -357,7 +357,7 @@ bool SessionController::requireMap(const char* what) {
 MergeResult SessionController::currentMerge() const {
     Merger merger;  // the operator's whole edit layer, sent or not: what they see
     merger.setEdits(m_edits.layer());
-    return merger.merge(*m_latest->robot);
+    return merger.merge(m_latest->robot->toGrid());
 }
 
 bool SessionController::saveSession(const QString& pathOrUrl) {
@@ -365,7 +365,7 @@ bool SessionController::saveSession(const QString& pathOrUrl) {
     const std::filesystem::path file = fsPath(pathOrUrl);
     try {
         Session s;
-        s.robot_map = *m_latest->robot;
+        s.robot_map = m_latest->robot->toGrid();
         s.edits = m_edits.layer();
         s.trajectory = *m_latest->trajectory;
         s.settings = {{"source", sourceSpecToJson(m_spec)},
@@ -423,10 +423,8 @@ bool SessionController::openSession(const QString& pathOrUrl) {
     auto snap = std::make_shared<MapSnapshot>();
     Merger merger;
     merger.setEdits(s.edits);
-    snap->robot = std::make_shared<const OccupancyGrid>(s.robot_map);
-    snap->merged = std::make_shared<const OccupancyGrid>(merger.merge(s.robot_map).h);
-    snap->dirty = DirtyTiles(s.robot_map.width(), s.robot_map.height(), 256);
-    snap->dirty.markAll();
+    snap->robot = std::make_shared<const TiledGrid>(s.robot_map);
+    snap->merged = std::make_shared<const TiledGrid>(merger.merge(s.robot_map).h);
     snap->trajectory = std::make_shared<const std::vector<TimedPose>>(s.trajectory);
     if (!s.trajectory.empty()) snap->pose = s.trajectory.back().pose;
     snap->stamp = stamp;
@@ -463,7 +461,7 @@ bool SessionController::exportMergedMap(const QString& pathOrUrl) {
 }
 
 bool SessionController::exportRobotMap(const QString& pathOrUrl) {
-    return exportWith([&] { saveMapOrThrow(*m_latest->robot, fsPath(pathOrUrl)); });
+    return exportWith([&] { saveMapOrThrow(m_latest->robot->toGrid(), fsPath(pathOrUrl)); });
 }
 
 bool SessionController::exportEditLayer(const QString& pathOrUrl) {

@@ -165,13 +165,9 @@ void TileGridItem::onSnapshot() {
     } else if (!prev || !m_snapshot->merged->info().sameGeometry(prev->merged->info())) {
         m_all_dirty = true;
     } else if (!m_all_dirty) {
-        // Consecutive publications carry their own dirty set; otherwise diff against what we show.
-        const bool consecutive = m_snapshot->map_updates == prev->map_updates + 1;
-        DirtyTiles changed =
-            consecutive ? m_snapshot->dirty
-                        : changedTiles(*m_snapshot->merged, prev->merged.get(), m_tile_size);
-        if (!consecutive)
-            changed.unite(changedTiles(*m_snapshot->robot, prev->robot.get(), m_tile_size));
+        // The tiles not shared with what we show (snapshots share their unchanged tiles).
+        DirtyTiles changed = m_snapshot->merged->changedSince(prev->merged.get());
+        changed.unite(m_snapshot->robot->changedSince(prev->robot.get()));
         if (changed.tileSize() != m_tile_size || changed.tilesX() != m_tiles_x ||
             changed.tilesY() != m_tiles_y) {
             m_all_dirty = true;
@@ -311,7 +307,7 @@ int TileGridItem::cursorEdit() const {
 bool TileGridItem::applyToolToCell(CellIndex c) {
     EditLayerModel* model = strokeModel();
     if (!m_snapshot || !model || !m_snapshot->merged->info().contains(c)) return false;
-    const OccupancyGrid& robot = *m_snapshot->robot;
+    const TiledGrid& robot = *m_snapshot->robot;
     const GridInfo& info = robot.info();
     const EditLayer& current = model->layer();
     std::vector<CellIndex> cells{c};
@@ -348,7 +344,7 @@ bool TileGridItem::isDragTool() const {
 
 int TileGridItem::applyDrag(double x0, double y0, double x1, double y1, bool alternate) {
     if (!m_snapshot || !m_session || !isDragTool()) return 0;
-    const OccupancyGrid& robot = *m_snapshot->robot;
+    const TiledGrid& robot = *m_snapshot->robot;
     const GridInfo& info = robot.info();
     const QPointF a = itemToWorld({x0, y0}), b = itemToWorld({x1, y1});
     const WorldPoint p0{a.x(), a.y()}, p1{b.x(), b.y()};
@@ -571,8 +567,8 @@ QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
         return root;
     }
 
-    const OccupancyGrid& h = *m_snapshot->merged;
-    const OccupancyGrid& g = *m_snapshot->robot;
+    const TiledGrid& h = *m_snapshot->merged;
+    const TiledGrid& g = *m_snapshot->robot;
     const GridInfo& info = h.info();
     const EditLayer* layer = edits() ? &edits()->layer() : nullptr;
     const EditLayer* keepout = m_session ? &m_session->keepoutLayer()->layer() : nullptr;

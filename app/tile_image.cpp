@@ -23,17 +23,14 @@ void forEachCellIn(const EditLayer& layer, const GridInfo& info, const CellRect&
 
 }  // namespace
 
-QImage renderTile(const OccupancyGrid& robot, const OccupancyGrid& merged, const EditLayer* edits,
+QImage renderTile(const TiledGrid& robot, const TiledGrid& merged, const EditLayer* edits,
                   const CellRect& rect, const EditLayer* keepout, TileMode mode) {
     QImage img(rect.width(), rect.height(), QImage::Format_ARGB32_Premultiplied);
     const GridInfo& info = robot.info();
-    const auto& g = robot.data();
-    const auto& h = merged.data();
     for (int y = rect.y0; y < rect.y1; ++y) {
         auto* line = reinterpret_cast<QRgb*>(img.scanLine(rect.y1 - 1 - y));
-        const std::size_t row = info.index({rect.x0, y});
-        for (int x = 0; x < rect.width(); ++x)
-            line[x] = modeColour(mode, g[row + x], h[row + x], 0);
+        for (int x = rect.x0; x < rect.x1; ++x)
+            line[x - rect.x0] = modeColour(mode, robot.at(x, y), merged.at(x, y), 0);
     }
     auto pixel = [&](CellIndex c) -> QRgb& {
         return reinterpret_cast<QRgb*>(img.scanLine(rect.y1 - 1 - c.y))[c.x - rect.x0];
@@ -41,8 +38,7 @@ QImage renderTile(const OccupancyGrid& robot, const OccupancyGrid& merged, const
     if (mode == TileMode::Robot) return img;  // the robot's own map: no edits, no zones
     if (edits && !edits->empty())
         forEachCellIn(*edits, info, rect, [&](CellIndex c, int u) {
-            const std::size_t i = info.index(c);
-            pixel(c) = modeColour(mode, g[i], h[i], u);
+            pixel(c) = modeColour(mode, robot.at(c), merged.at(c), u);
         });
     if (keepout && !keepout->empty())
         forEachCellIn(*keepout, info, rect,

@@ -3,7 +3,7 @@
 #include <QColor>
 #include <QImage>
 
-#include "grid/occupancy_grid.h"
+#include "grid/tiled_grid.h"
 #include "merge/edit_layer.h"
 
 namespace augmap {
@@ -55,7 +55,7 @@ constexpr QRgb modeColour(TileMode mode, int g, int h, int u) {
 // The image of cells `rect` of the map (top image row = highest grid row), coloured by
 // cellColour from G, H and the edit layer, keepout cells tinted. G and H share one geometry;
 // either layer may be null.
-QImage renderTile(const OccupancyGrid& robot, const OccupancyGrid& merged, const EditLayer* edits,
+QImage renderTile(const TiledGrid& robot, const TiledGrid& merged, const EditLayer* edits,
                   const CellRect& rect, const EditLayer* keepout = nullptr,
                   TileMode mode = TileMode::Merged);
 

@@ -69,15 +69,11 @@ bool insidePolygon(double px, double py, std::span<const WorldPoint> poly) {
     return in;
 }
 
-std::int8_t robotValue(const OccupancyGrid& robot, CellIndex c) {
-    return robot.info().contains(c) ? robot.at(c) : kUnknown;
-}
-
 // The app's single-tile tools. Add: 100 on a cell G does not hold occupied; on one it does, my
 // deletion is dropped. Delete: -100 on a cell G holds occupied; on any other, my addition is
 // dropped.
-std::vector<EditChange> tileChanges(const OccupancyGrid& robot, WorldPoint at,
-                                    const EditLayer& current, bool add) {
+std::vector<EditChange> tileChanges(GridView robot, WorldPoint at, const EditLayer& current,
+                                    bool add) {
     const GridInfo& info = robot.info();
     checkLayer(info, current);
     const CellIndex c = info.worldToCell(at.x, at.y);
@@ -200,7 +196,7 @@ std::vector<EditChange> rectangleChanges(const GridInfo& info, WorldPoint corner
     return paintChanges(info, cellsInRect(info, corner0, corner1, filled), value, current);
 }
 
-std::vector<EditChange> eraseChanges(const OccupancyGrid& robot, std::span<const CellIndex> cells,
+std::vector<EditChange> eraseChanges(GridView robot, std::span<const CellIndex> cells,
                                      const EditLayer& current) {
     const GridInfo& info = robot.info();
     checkLayer(info, current);
@@ -209,7 +205,7 @@ std::vector<EditChange> eraseChanges(const OccupancyGrid& robot, std::span<const
     for (const CellIndex& c : cells) {
         const WorldCell w = info.toWorldCell(c);
         if (!done.insert(w).second) continue;
-        const bool occupied = robotValue(robot, c) >= kOccupiedThreshold;
+        const bool occupied = robot.valueOr(c) >= kOccupiedThreshold;
         const std::int8_t u = current.get(w);
         if (occupied && u != kEditFree)
             out.push_back({w, kEditFree});
@@ -219,14 +215,13 @@ std::vector<EditChange> eraseChanges(const OccupancyGrid& robot, std::span<const
     return out;
 }
 
-std::vector<EditChange> erasePolygonChanges(const OccupancyGrid& robot,
-                                            std::span<const WorldPoint> polygon,
+std::vector<EditChange> erasePolygonChanges(GridView robot, std::span<const WorldPoint> polygon,
                                             const EditLayer& current) {
     return eraseChanges(robot, cellsInPolygon(robot.info(), polygon), current);
 }
 
-std::vector<EditChange> eraseRectChanges(const OccupancyGrid& robot, WorldPoint corner0,
-                                         WorldPoint corner1, const EditLayer& current) {
+std::vector<EditChange> eraseRectChanges(GridView robot, WorldPoint corner0, WorldPoint corner1,
+                                         const EditLayer& current) {
     return eraseChanges(robot, cellsInRect(robot.info(), corner0, corner1), current);
 }
 
@@ -246,13 +241,11 @@ std::vector<EditChange> revertBrushChanges(const GridInfo& info, WorldPoint cent
     return paintChanges(info, cellsInDisc(info, center, radius), kEditNone, current);
 }
 
-std::vector<EditChange> tileAddChanges(const OccupancyGrid& robot, WorldPoint at,
-                                       const EditLayer& current) {
+std::vector<EditChange> tileAddChanges(GridView robot, WorldPoint at, const EditLayer& current) {
     return tileChanges(robot, at, current, true);
 }
 
-std::vector<EditChange> tileDeleteChanges(const OccupancyGrid& robot, WorldPoint at,
-                                          const EditLayer& current) {
+std::vector<EditChange> tileDeleteChanges(GridView robot, WorldPoint at, const EditLayer& current) {
     return tileChanges(robot, at, current, false);
 }
 

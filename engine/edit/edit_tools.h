@@ -3,7 +3,7 @@
 #include <span>
 #include <vector>
 
-#include "grid/occupancy_grid.h"
+#include "grid/grid_view.h"
 #include "merge/edit_layer.h"
 
 namespace augmap {
@@ -51,14 +51,13 @@ std::vector<EditChange> rectangleChanges(const GridInfo& info, WorldPoint corner
                                          const EditLayer& current);
 // Erase (chairs, ghosts, noise) over `cells` of `robot` (G): cells the robot map holds occupied
 // become -100, and my own +100 edits on cells it does not hold occupied are dropped.
-std::vector<EditChange> eraseChanges(const OccupancyGrid& robot, std::span<const CellIndex> cells,
+std::vector<EditChange> eraseChanges(GridView robot, std::span<const CellIndex> cells,
                                      const EditLayer& current);
 // Erase over a polygon / an axis-aligned rectangle of the robot map.
-std::vector<EditChange> erasePolygonChanges(const OccupancyGrid& robot,
-                                            std::span<const WorldPoint> polygon,
+std::vector<EditChange> erasePolygonChanges(GridView robot, std::span<const WorldPoint> polygon,
                                             const EditLayer& current);
-std::vector<EditChange> eraseRectChanges(const OccupancyGrid& robot, WorldPoint corner0,
-                                         WorldPoint corner1, const EditLayer& current);
+std::vector<EditChange> eraseRectChanges(GridView robot, WorldPoint corner0, WorldPoint corner1,
+                                         const EditLayer& current);
 // Revert to robot: drops my edits (value 0) in a polygon / rectangle / disc.
 std::vector<EditChange> revertPolygonChanges(const GridInfo& info,
                                              std::span<const WorldPoint> polygon,
@@ -69,12 +68,10 @@ std::vector<EditChange> revertBrushChanges(const GridInfo& info, WorldPoint cent
                                            const EditLayer& current);
 // Single tile "add" at a point: 100 on a cell the robot map does not hold occupied; on a cell it
 // holds occupied only my own deletion is dropped. Nothing outside the robot map.
-std::vector<EditChange> tileAddChanges(const OccupancyGrid& robot, WorldPoint at,
-                                       const EditLayer& current);
+std::vector<EditChange> tileAddChanges(GridView robot, WorldPoint at, const EditLayer& current);
 // Single tile "delete" at a point: -100 on a cell the robot map holds occupied; on any other
 // cell my own addition is dropped. Nothing outside the robot map.
-std::vector<EditChange> tileDeleteChanges(const OccupancyGrid& robot, WorldPoint at,
-                                          const EditLayer& current);
+std::vector<EditChange> tileDeleteChanges(GridView robot, WorldPoint at, const EditLayer& current);
 
 // The changes that undo `changes` applied to `before`: each touched cell gets back its exact
 // previous value (redo is `changes` itself).

@@ -46,28 +46,4 @@ OccupancyGrid OccupancyGrid::reembedded(const GridInfo& info, std::int8_t fill) 
     return out;
 }
 
-DirtyTiles changedTiles(const OccupancyGrid& now, const OccupancyGrid* before, int tile_size) {
-    const GridInfo& info = now.m_info;
-    DirtyTiles d(info.width, info.height, tile_size);
-    if (before == &now) return d;  // the same grid: nothing changed
-    if (!before || !info.sameGeometry(before->m_info)) {
-        d.markAll();
-        return d;
-    }
-    for (int ty = 0; ty < d.tilesY(); ++ty) {
-        for (int tx = 0; tx < d.tilesX(); ++tx) {
-            const CellRect r = d.tileRect(tx, ty);
-            for (int y = r.y0; y < r.y1; ++y) {
-                const std::size_t i = info.index({r.x0, y});
-                if (std::memcmp(&now.m_data[i], &before->m_data[i],
-                                static_cast<std::size_t>(r.width())) != 0) {
-                    d.markRect(r);
-                    break;
-                }
-            }
-        }
-    }
-    return d;
-}
-
 }  // namespace augmap

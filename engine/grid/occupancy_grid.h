@@ -53,14 +53,9 @@ public:
     }
 
 private:
-    friend DirtyTiles changedTiles(const OccupancyGrid&, const OccupancyGrid*, int);
     GridInfo m_info;
     std::vector<std::int8_t> m_data;
     DirtyTiles m_dirty;
 };
-
-// The tiles (tile_size cells square) in which `now` differs from `before`; all tiles when
-// `before` is null or has another geometry.
-DirtyTiles changedTiles(const OccupancyGrid& now, const OccupancyGrid* before, int tile_size);
 
 }  // namespace augmap

@@ -16,6 +16,7 @@ signals:
     void edits(augmap::EditLayerPtr layer, quint64 revision);
     void changes(augmap::EditChangesPtr changes, double resolution, quint64 revision);
     void speed(double factor);
+    void paused(bool paused);
 };
 
 class TstMapperWorker : public QObject {
@@ -42,6 +43,7 @@ private slots:
         connect(&m_sender, &Sender::edits, m_worker, &MapperWorker::setEdits);
         connect(&m_sender, &Sender::changes, m_worker, &MapperWorker::applyEditChanges);
         connect(&m_sender, &Sender::speed, m_worker, &MapperWorker::setSpeed);
+        connect(&m_sender, &Sender::paused, m_worker, &MapperWorker::setPaused);
         connect(m_worker, &MapperWorker::snapshotReady, this,
                 [this](MapSnapshotPtr s) { m_snapshots.append(s); });
         m_thread.start();
@@ -65,9 +67,55 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(m_snapshots.size() >= 2, 30000);
         const MapSnapshotPtr first = m_snapshots.first();
         QVERIFY(first->robot && first->merged);
-        QVERIFY(first->dirty.all());  // nothing drawn yet: every tile is new
         QVERIFY(first->merged->info().sameGeometry(first->robot->info()));
         QVERIFY(m_snapshots.last()->scans_processed > first->scans_processed);
+    }
+
+    // An edit while the robot stands still: the next snapshot shares G whole and every tile of H
+    // but the edited one with the snapshot before it, so it carries one tile, not the map.
+    void snapshotsCarryOnlyWhatChanged() {
+        SourceSpec spec;
+        spec.location = "building";  // a map of many tiles
+        spec.mapper = SourceSpec::MapperKind::Odometry;
+        spec.scenario_dirs = defaultScenarioDirs(".");
+        emit m_sender.speed(0.0);
+        emit m_sender.start(std::make_shared<const SourceSpec>(spec));
+        QTRY_VERIFY_WITH_TIMEOUT(m_snapshots.size() >= 20, 30000);
+        emit m_sender.paused(true);
+        QSignalSpy acked(m_worker, &MapperWorker::editsAcknowledged);
+        // Whatever was queued before the pause has arrived once the pause is through; the
+        // worker publishes again only for the edit.
+        auto none = std::make_shared<const std::vector<EditChange>>();
+        emit m_sender.changes(none, 0.05, 1);
+        QTRY_COMPARE_WITH_TIMEOUT(acked.count(), 1, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(m_snapshots.last()->edits_revision == 1, 10000);
+        const MapSnapshotPtr before = m_snapshots.last();
+        const TiledGrid& g = *before->robot;
+        QVERIFY2(g.tilesX() * g.tilesY() >= 6, "the building's map spans several tiles");
+        // A free cell seen by the robot, in the middle of some tile.
+        std::optional<CellIndex> cell;
+        for (int y = 0; y < g.height() && !cell; y += 13)
+            for (int x = 0; x < g.width() && !cell; x += 13)
+                if (const int v = g.at(x, y); v >= 0 && v < 20) cell = CellIndex{x, y};
+        QVERIFY(cell);
+        auto change = std::make_shared<const std::vector<EditChange>>(
+            std::vector<EditChange>{{g.info().toWorldCell(*cell), 100}});
+        emit m_sender.changes(change, g.info().resolution, 2);
+        QTRY_VERIFY_WITH_TIMEOUT(m_snapshots.last()->edits_revision == 2, 10000);
+        const MapSnapshotPtr after = m_snapshots.last();
+        QCOMPARE(after->merged->at(*cell), std::int8_t(100));
+        QVERIFY(before->merged->at(*cell) < kOccupiedThreshold);
+        QVERIFY(after->robot == before->robot);  // G did not change: the same grid
+        const DirtyTiles changed = after->merged->changedSince(before->merged.get());
+        QCOMPARE(changed.count(), 1);
+        const int tile = g.tileSize();
+        QVERIFY(changed.isDirty(cell->x / tile, cell->y / tile));
+        const std::size_t carried = after->merged->bytesNotIn(before->merged.get());
+        QVERIFY(carried > 0 && carried <= std::size_t(tile) * tile);
+        QVERIFY(carried * 6 <= g.info().cellCount());
+        // A publication with nothing new shares everything.
+        QCOMPARE(after->merged->bytesNotIn(after->merged.get()), std::size_t(0));
+        QVERIFY(after->merged->changedSince(nullptr).all());
     }
 
     void editsRoundTripAndPersist() {
@@ -79,7 +127,7 @@ private slots:
         emit m_sender.start(std::make_shared<const SourceSpec>(spec));
         QTRY_VERIFY_WITH_TIMEOUT(!m_snapshots.isEmpty(), 30000);
         const MapSnapshotPtr s0 = m_snapshots.last();
-        const OccupancyGrid& g = *s0->robot;
+        const OccupancyGrid g = s0->robot->toGrid();
         // A free cell to add to and an occupied cell to delete, both seen by the robot.
         std::optional<CellIndex> free_cell, occ_cell;
         for (std::size_t i = 0; i < g.data().size() && (!free_cell || !occ_cell); ++i) {
@@ -111,7 +159,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(m_snapshots.last()->map_updates >= updates_then + 50, 120000);
         int checked = 0;
         for (qsizetype i = first_with_edits; i < m_snapshots.size(); ++i) {
-            const OccupancyGrid& h = *m_snapshots[i]->merged;
+            const TiledGrid& h = *m_snapshots[i]->merged;
             QCOMPARE(h.valueAtWorld(fx, fy), std::int8_t(100));
             QCOMPARE(h.valueAtWorld(ox, oy), std::int8_t(-100));
             ++checked;

@@ -26,7 +26,7 @@ class TstSessionController : public QObject {
     }
     // n free and m occupied cells of the newest robot map, as world cells.
     static std::vector<EditChange> someEdits(const SessionController& s, int n, int m) {
-        const OccupancyGrid& g = *s.latestSnapshot()->robot;
+        const OccupancyGrid g = s.latestSnapshot()->robot->toGrid();
         std::vector<EditChange> out;
         int free = 0, occ = 0;
         for (std::size_t i = 0; i < g.data().size(); i += 7) {

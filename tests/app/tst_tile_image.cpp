@@ -23,7 +23,7 @@ private slots:
         h.set(1, 2, 100);
         EditLayer u(0.05);
         u.set(info.toWorldCell({3, 0}), 100);
-        const QImage img = renderTile(g, h, &u, info.bounds());
+        const QImage img = renderTile(TiledGrid(g), TiledGrid(h), &u, info.bounds());
         QCOMPARE(img.size(), QSize(4, 3));
         QCOMPARE(img.pixel(1, 0), palette::kOccupied);  // grid row 2 -> image row 0
         QCOMPARE(img.pixel(3, 2), palette::kAdded);     // grid row 0 -> image row 2
@@ -33,7 +33,7 @@ private slots:
         const GridInfo info{0.05, 0, 0, 600, 600};
         OccupancyGrid g(info, -1), h(info, 0);
         g.set(300, 290, 0);
-        const QImage img = renderTile(g, h, nullptr, {256, 256, 512, 512});
+        const QImage img = renderTile(TiledGrid(g), TiledGrid(h), nullptr, {256, 256, 512, 512});
         QCOMPARE(img.size(), QSize(256, 256));
         QCOMPARE(img.pixel(300 - 256, 511 - 290), palette::kFree);
         QCOMPARE(img.pixel(0, 0), palette::kUnknown);

@@ -64,12 +64,10 @@ int main(int argc, char** argv) {
     grid->setSize(QSizeF(1280, 800));
     grid->setSession(&session);
 
-    auto robot = makeBigMap(n);
+    std::shared_ptr<OccupancyGrid> robot = makeBigMap(n);
     auto snap = std::make_shared<MapSnapshot>();
-    snap->robot = robot;
-    snap->merged = robot;
-    snap->dirty = DirtyTiles(n, n, 256);
-    snap->dirty.markAll();
+    snap->robot = std::make_shared<const TiledGrid>(*robot);
+    snap->merged = snap->robot;
     snap->trajectory = std::make_shared<const std::vector<TimedPose>>();
     snap->map_updates = 1;
 
@@ -97,19 +95,16 @@ int main(int argc, char** argv) {
         }
         grid->panBy(7, 3 * std::sin(frame * 0.05));
         if (frame > frames / 2 && frame % 5 == 0) {
-            // Live mapping: a new H with 3 changed tiles, as the robot sees new cells.
-            auto g2 = std::make_shared<OccupancyGrid>(*robot);
+            // Live mapping: a new H with 3 changed tiles, as the robot sees new cells. (The
+            // worker thread makes the tiled snapshot; here it is made in the frame, as a cost.)
             auto next = std::make_shared<MapSnapshot>(*snap);
-            next->dirty = DirtyTiles(n, n, 256);
             for (int k = 0; k < 3; ++k) {
                 const int cx = static_cast<int>(rng() % n), cy = static_cast<int>(rng() % n);
-                g2->mutableData()[static_cast<std::size_t>(cy) * n + cx] = 100;
-                next->dirty.markCell({cx, cy});
+                robot->mutableData()[static_cast<std::size_t>(cy) * n + cx] = 100;
             }
-            next->robot = g2;
-            next->merged = g2;
+            next->robot = std::make_shared<const TiledGrid>(*robot, snap->robot.get());
+            next->merged = next->robot;
             next->map_updates = ++updates;
-            robot = g2;
             snap = next;
             session.presentSnapshot(next);
         }
