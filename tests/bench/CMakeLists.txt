@@ -9,3 +9,8 @@ if(AUGMAP_BUILD_APP)
     set_target_properties(bench_tile_grid PROPERTIES AUTOMOC ON)
     target_link_libraries(bench_tile_grid PRIVATE augmap_core augmap_warnings)
 endif()
+
+if(AUGMAP_BUILD_APP)
+    add_executable(bench_snapshots bench_snapshots.cpp)
+    target_link_libraries(bench_snapshots PRIVATE augmap_core augmap_warnings)
+endif()
