@@ -44,7 +44,10 @@ std::optional<MapUpdate> MappingPipeline::step() {
     } else if (auto* odom = std::get_if<Odometry>(&*r)) {
         m_stamp = odom->stamp;
     }
-    if (scanned && m_stamp - m_last_publish >= m_cfg.publish_period) return publish();
+    if (!scanned) return std::nullopt;
+    const bool clock_stalled =
+        m_stamp <= m_last_publish && m_scans - m_scans_at_publish >= m_cfg.stalled_clock_scans;
+    if (m_stamp - m_last_publish >= m_cfg.publish_period || clock_stalled) return publish();
     return std::nullopt;
 }
 
@@ -71,6 +74,7 @@ void MappingPipeline::installPrior() {
 
 MapUpdate MappingPipeline::publish() {
     m_last_publish = m_stamp;
+    m_scans_at_publish = m_scans;
     MapUpdate u;
     // G is rebuilt only when the mapper integrated a scan or took M since the last build, and
     // merged again only when G or U changed: a quiet cycle republishes the same grids.

@@ -28,10 +28,14 @@ struct MapUpdate {
 
 struct PipelineConfig {
     double publish_period = 0.5;  // seconds of sensor time between published maps
+    // Scans after which a map is published anyway when the sensor clock has not moved since the
+    // last publication (logs whose stamps were printed too coarsely to advance scan by scan).
+    std::size_t stalled_clock_scans = 20;
 };
 
 // Source -> Mapper -> Merger, one reading at a time. Owned by one thread (the app's worker or
-// the CLI); it shares nothing. G is published at most every publish_period of sensor time; each
+// the CLI); it shares nothing. G is published at most every publish_period of sensor time (or
+// every stalled_clock_scans scans while the sensor clock stands still); each
 // publication merges G with the current U, hands M back to the mapper and yields H.
 class MappingPipeline {
 public:
@@ -80,6 +84,7 @@ private:
     double m_last_publish = -1e300;
     std::size_t m_scans = 0;
     std::size_t m_publications = 0;
+    std::size_t m_scans_at_publish = 0;
     LaserScan m_last_scan;
     struct Resume {
         OccupancyGrid prior;

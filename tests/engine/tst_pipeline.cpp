@@ -3,6 +3,9 @@
 
 #include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
+#include "sim/scenario.h"
+#include "slam/log_odds_mapper.h"
+#include "sources/simulator_source.h"
 #include "test_data.h"
 
 using namespace augmap;
@@ -16,6 +19,26 @@ std::unique_ptr<MappingPipeline> labPipeline(SourceSpec::MapperKind kind) {
     spec.scenario_dirs = {augmap::test::sourcePath("resources/scenarios")};
     return makePipeline(spec);
 }
+
+// The lab with its stamps printed to six digits, as some CARMEN logs have them: the clock
+// jumps by 10 s at a time and stands still in between.
+class CoarseClock final : public SensorSource {
+public:
+    CoarseClock()
+        : m_sim(makeSimulatorSource(
+              loadScenario(augmap::test::sourcePath("resources/scenarios/lab.json")),
+              std::nullopt)) {}
+    std::optional<SensorReading> next() override {
+        std::optional<SensorReading> r = m_sim->next();
+        if (r) std::visit([](auto& v) { v.stamp = std::floor(v.stamp / 10.0) * 10.0; }, *r);
+        return r;
+    }
+    double progress() const override { return m_sim->progress(); }
+    std::string description() const override { return "coarse clock"; }
+
+private:
+    std::unique_ptr<SensorSource> m_sim;
+};
 }  // namespace
 
 class TstPipeline : public QObject {
@@ -30,6 +53,16 @@ private slots:
         }
         for (std::size_t i = 1; i < stamps.size(); ++i)
             QVERIFY(stamps[i] - stamps[i - 1] >= 0.5 - 1e-9);
+    }
+
+    void publishesWhileTheSensorClockStandsStill() {
+        MappingPipeline p(std::make_unique<CoarseClock>(), std::make_unique<LogOddsMapper>());
+        std::vector<std::size_t> scans;
+        while (!p.finished())
+            if (auto u = p.step()) scans.push_back(u->scans_processed);
+        // 91 s of tour, 10 scans a second: far more than the ten clock steps would publish.
+        QVERIFY2(scans.size() >= 40, std::to_string(scans.size()).c_str());
+        for (std::size_t i = 1; i < scans.size(); ++i) QVERIFY(scans[i] - scans[i - 1] <= 20);
     }
 
     void editsStayInForceAndEnterTheMapper() {
