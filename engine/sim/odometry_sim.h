@@ -42,6 +42,7 @@ private:
 
 // Gyro yaw rate with a constant bias and white noise.
 struct ImuConfig {
+    bool enabled = true;  // false: the robot has no IMU (the simulator yields no Imu readings)
     double rate_hz = 50.0;
     double noise_sigma = 0.002;  // rad/s
     double bias = 0.0005;        // rad/s

@@ -273,8 +273,9 @@ OdometryConfig parseOdometry(const Node& n) {
 }
 
 ImuConfig parseImu(const Node& n) {
-    n.expectObject({"rate_hz", "noise_sigma", "bias"});
+    n.expectObject({"enabled", "rate_hz", "noise_sigma", "bias"});
     ImuConfig c;
+    c.enabled = n.boolean("enabled", c.enabled);
     c.rate_hz = n.number("rate_hz", c.rate_hz, 0.1, 10000.0);
     c.noise_sigma = n.number("noise_sigma", c.noise_sigma, 0.0, 10.0);
     c.bias = n.number("bias", c.bias, -10.0, 10.0);

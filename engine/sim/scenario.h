@@ -40,7 +40,7 @@ private:
 //          rate_hz, offset {x, y, theta_deg}}
 //   odometry {rate_hz, translation_noise, rotation_noise, rotation_per_translation_noise,
 //             translation_bias, rotation_bias, heading_drift}
-//   imu {rate_hz, noise_sigma, bias}
+//   imu {enabled=true, rate_hz, noise_sigma, bias}   enabled: false = a robot without IMU
 //   tour {start {x, y, theta_deg}, waypoints:[[x,y],...], max_linear_speed,
 //         max_angular_speed_deg, waypoint_tolerance, max_duration}
 //   events: [{type:"slip", t0, t1, angular_velocity_deg}

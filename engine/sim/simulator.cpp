@@ -1,6 +1,7 @@
 #include "sim/simulator.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace augmap {
@@ -27,7 +28,7 @@ Simulator::Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed
       m_odometry_rng(m_seed, kOdometryStream),
       m_imu_rng(m_seed, kImuStream) {
     if (!(scenario.lidar.rate_hz > 0.0 && scenario.odometry.rate_hz > 0.0 &&
-          scenario.imu.rate_hz > 0.0))
+          (!scenario.imu.enabled || scenario.imu.rate_hz > 0.0)))
         throw std::invalid_argument("simulator: sensor rates must be positive");
     std::stable_sort(m_moves.begin(), m_moves.end(),
                      [](const MoveEvent& a, const MoveEvent& b) { return a.t < b.t; });
@@ -53,7 +54,9 @@ void Simulator::advanceTo(double t) {
 std::optional<SensorReading> Simulator::next() {
     if (m_finished) return std::nullopt;
     const double t_odom = static_cast<double>(m_odometry_count) / m_odometry.config().rate_hz;
-    const double t_imu = static_cast<double>(m_imu_count) / m_imu.config().rate_hz;
+    const double t_imu = m_imu.config().enabled
+                             ? static_cast<double>(m_imu_count) / m_imu.config().rate_hz
+                             : std::numeric_limits<double>::infinity();  // no IMU: never due
     const double t_laser = static_cast<double>(m_laser_count) / m_lidar.config().rate_hz;
     const double t = std::min({t_odom, t_imu, t_laser});
     advanceTo(t);

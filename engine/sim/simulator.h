@@ -15,12 +15,13 @@
 namespace augmap {
 
 // Runs a scenario: drives the robot along its tour, applies the script's events and yields
-// LIDAR, wheel odometry and IMU readings in time order (ties: odometry, IMU, then laser).
+// LIDAR, wheel odometry and IMU readings in time order (ties: odometry, IMU, then laser);
+// no IMU readings when the scenario's IMU is disabled.
 // Deterministic: the same scenario and seed give bit-identical readings.
 class Simulator {
 public:
     // Starts the scenario at t = 0; `seed` replaces the scenario's seed when given.
-    // Throws std::invalid_argument when a sensor rate is not positive.
+    // Throws std::invalid_argument when a sensor rate (of an enabled sensor) is not positive.
     explicit Simulator(const Scenario& scenario, std::optional<std::uint64_t> seed = {});
 
     // The next reading, or nullopt once the tour has ended.

@@ -214,6 +214,38 @@ private slots:
         QVERIFY(src.description().find("straight") != std::string::npos);
     }
 
+    void robotWithoutImuYieldsNoImuReadings() {
+        Scenario s = straightRun();
+        s.imu.enabled = false;
+        s.imu.rate_hz = 0.0;  // ignored when there is no IMU
+        SimulatorSource src(s);
+        int scans = 0, odoms = 0, imus = 0;
+        while (auto r = src.next()) {
+            if (std::holds_alternative<LaserScan>(*r))
+                ++scans;
+            else if (std::holds_alternative<Odometry>(*r))
+                ++odoms;
+            else
+                ++imus;
+        }
+        QCOMPARE(imus, 0);
+        QCOMPARE(src.progress(), 1.0);
+        QVERIFY(std::abs(scans - 10.0 * src.duration()) < 2.0);
+        QVERIFY(std::abs(odoms - 20.0 * src.duration()) < 2.0);
+        // The same scenario with its IMU yields them, and an enabled IMU needs a rate.
+        s.imu.enabled = true;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Simulator{s});
+        s.imu.rate_hz = 50.0;
+        Simulator with(s);
+        bool any_imu = false;
+        for (int i = 0; i < 20 && !any_imu; ++i) {
+            const auto r = with.next();
+            QVERIFY(r);
+            any_imu = std::holds_alternative<Imu>(*r);
+        }
+        QVERIFY(any_imu);
+    }
+
     void odometryDriftGrowsButStaysBounded() {
         Scenario s = shipped("lab");
         Simulator sim(s);
@@ -397,6 +429,20 @@ private slots:
         d["events"] = nlohmann::json::parse(R"([{"type": "remove", "t": 3, "obstacle": "x"}])");
         scenarioErrorOf(d, &field);
         QCOMPARE(field, std::string("/events/0/obstacle"));
+
+        d = minimalDoc();
+        QVERIFY(parseScenario(d, "ok.json").imu.enabled);  // a robot has an IMU by default
+        d["imu"] = nlohmann::json::parse(R"({"enabled": false})");
+        QVERIFY(!parseScenario(d, "ok.json").imu.enabled);
+        d["imu"] = nlohmann::json::parse(R"({"enabled": true, "rate_hz": 100})");
+        QVERIFY(parseScenario(d, "ok.json").imu.enabled);
+        QCOMPARE(parseScenario(d, "ok.json").imu.rate_hz, 100.0);
+        d["imu"] = nlohmann::json::parse(R"({"enabled": 3})");
+        QVERIFY(scenarioErrorOf(d, &field).startsWith("bad.json: /imu/enabled:"));
+        QCOMPARE(field, std::string("/imu/enabled"));
+        d["imu"] = nlohmann::json::parse(R"({"enable": false})");
+        QVERIFY(scenarioErrorOf(d, &field).contains("unknown field"));
+        QCOMPARE(field, std::string("/imu/enable"));
 
         const std::string missing = "/nonexistent/dir/lab.json";
         try {
