@@ -38,11 +38,14 @@ struct RunResult {
     MapperHealth health;
 };
 
+Scenario shippedScenario(const std::string& name) {
+    return loadScenario(test::sourcePath("resources/scenarios/" + name + ".json"));
+}
+
 // Feeds `scenario` (first max_scans scans; 0 = all) to a mapper and measures the ATE of its
 // trajectory and of raw odometry against the simulator's true poses.
-RunResult runScenario(const std::string& scenario, Mapper& mapper, std::size_t max_scans = 0) {
-    SimulatorSource src(
-        loadScenario(test::sourcePath("resources/scenarios/" + scenario + ".json")));
+RunResult runScenario(const Scenario& scenario, Mapper& mapper, std::size_t max_scans = 0) {
+    SimulatorSource src(scenario);
     RunResult r;
     std::size_t scans = 0;
     while (auto reading = src.next()) {
@@ -69,6 +72,10 @@ RunResult runScenario(const std::string& scenario, Mapper& mapper, std::size_t m
     r.odometry_ate = absoluteTrajectoryError(r.odometry, r.truth).rmse;
     r.health = mapper.health();
     return r;
+}
+
+RunResult runScenario(const std::string& name, Mapper& mapper, std::size_t max_scans = 0) {
+    return runScenario(shippedScenario(name), mapper, max_scans);
 }
 
 }  // namespace
@@ -229,13 +236,17 @@ private slots:
         QCOMPARE(m.name(), std::string("rbpf (GMapping)"));
     }
     void imuRemovesSlipGhost() {
-        // lab-slip: the robot is spun 35 deg while the encoders read nothing. The IMU yaw rate
-        // replaces the odometry rotation in the motion step, so the heading never goes wrong;
-        // without it the filter believes the odometry until the next scan match pulls it back.
+        // lab-slip: the robot is spun 35 deg while the encoders read nothing. Its robot has no
+        // IMU; given one, the IMU yaw rate replaces the odometry rotation in the motion step,
+        // so the heading never goes wrong; without it the filter believes the odometry until
+        // the next scan match pulls it back.
+        Scenario slip = shippedScenario("lab-slip");
+        QVERIFY(!slip.imu.enabled);
+        slip.imu = ImuConfig{};  // 50 Hz, 0.002 rad/s noise, 0.0005 rad/s bias
         RbpfMapper with(labParams(10), {3, 2, true});
         RbpfMapper without(labParams(10), {3, 2, false});
-        const RunResult a = runScenario("lab-slip", with);
-        const RunResult b = runScenario("lab-slip", without);
+        const RunResult a = runScenario(slip, with);
+        const RunResult b = runScenario(slip, without);
         qInfo(
             "lab-slip: max heading error with IMU %.3f rad, without %.3f rad; ATE %.3f / %.3f m "
             "(odometry %.3f m)",
