@@ -16,6 +16,9 @@ foreach(scenario lab lab-low-high lab-clutter lab-slip lab-glass-skew)
     set_tests_properties(tst_edit_run_${scenario} PROPERTIES LABELS cli TIMEOUT 240
         ENVIRONMENT "${AUGMAP_TEST_ENV}")
 endforeach()
+add_test(NAME tst_edit_run_slip_ghost COMMAND tst_edit_runs slipLeavesGhostWithoutEdits)
+set_tests_properties(tst_edit_run_slip_ghost PROPERTIES LABELS cli TIMEOUT 120
+    ENVIRONMENT "${AUGMAP_TEST_ENV}")
 add_test(NAME tst_edit_run_bad_script COMMAND tst_edit_runs badScriptIsRejected)
 set_tests_properties(tst_edit_run_bad_script PROPERTIES LABELS cli TIMEOUT 60
     ENVIRONMENT "${AUGMAP_TEST_ENV}")

@@ -1,6 +1,7 @@
 // Headless runs with edit scripts, through augmap-cli as a user runs them: each lab scenario's
-// shipped script reaches the target F1 with its edits in force 100 map updates later, and edits
-// made early in the building survive the map's growth to the whole floor.
+// shipped script reaches the target F1 with its edits in force 100 map updates later (and
+// lab-slip needs it: without edits its map has the slip's ghost), and edits made early in the
+// building survive the map's growth to the whole floor.
 #include <QDir>
 #include <QFile>
 #include <QProcess>
@@ -68,6 +69,16 @@ private slots:
         QVERIFY(m["actions"].get<int>() * 10 <= m["tile_clicks_equivalent"].get<int>());
         for (const char* f : {"robot.png", "edited.png", "map.yaml", "metrics.json"})
             QVERIFY2(QFile::exists(out + "/" + f), f);
+    }
+    void slipLeavesGhostWithoutEdits() {
+        // lab-slip's robot has no IMU and is spun 56 deg while its encoders read nothing: the
+        // default mapper's map alone holds a rotated copy of the room (the lab maps at ~0.80).
+        const QString out = m_dir.filePath("lab-slip-robot");
+        const Run r = runCli({"run", "--scenario", "lab-slip"}, out);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const double f1 = r.metrics["accuracy"]["end"]["f1"].get<double>();
+        qInfo("lab-slip robot only: F1 %.4f", f1);
+        QVERIFY2(f1 < 0.5, qPrintable(QString::number(f1)));
     }
     void badScriptIsRejected() {
         const QString script = m_dir.filePath("bad-edits.json");

@@ -236,10 +236,11 @@ private slots:
         QCOMPARE(m.name(), std::string("rbpf (GMapping)"));
     }
     void imuRemovesSlipGhost() {
-        // lab-slip: the robot is spun 35 deg while the encoders read nothing. Its robot has no
+        // lab-slip: the robot is spun 56 deg while the encoders read nothing. Its robot has no
         // IMU; given one, the IMU yaw rate replaces the odometry rotation in the motion step,
-        // so the heading never goes wrong; without it the filter believes the odometry until
-        // the next scan match pulls it back.
+        // so the heading never goes wrong. Without it the filter believes the odometry, and the
+        // error is beyond what the scan matcher pulls back: the heading stays wrong to the end
+        // (the ghost). A 35 deg spin it did pull back.
         Scenario slip = shippedScenario("lab-slip");
         QVERIFY(!slip.imu.enabled);
         slip.imu = ImuConfig{};  // 50 Hz, 0.002 rad/s noise, 0.0005 rad/s bias
@@ -251,8 +252,16 @@ private slots:
             "lab-slip: max heading error with IMU %.3f rad, without %.3f rad; ATE %.3f / %.3f m "
             "(odometry %.3f m)",
             a.max_heading_error, b.max_heading_error, a.ate, b.ate, a.odometry_ate);
+        const auto lastHeadingError = [](const RunResult& r) {
+            const double truth = r.truth.back().theta - r.truth.front().theta;
+            return std::abs(normalizeAngle(r.trajectory.back().pose.theta - truth));
+        };
+        qInfo("lab-slip: heading error at the end with IMU %.3f rad, without %.3f rad",
+              lastHeadingError(a), lastHeadingError(b));
         QVERIFY(a.max_heading_error < 0.1);
         QVERIFY(b.max_heading_error > 0.4);
+        QVERIFY(lastHeadingError(a) < 0.05);
+        QVERIFY(lastHeadingError(b) > 0.5);
         QVERIFY(a.ate < 0.06);
         QVERIFY(a.ate < b.ate);
     }
