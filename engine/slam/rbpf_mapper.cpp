@@ -460,9 +460,14 @@ void RbpfMapper::resetPose(const Pose2D& pose) {
         m_start_pose = pose;
         return;
     }
+    // Every hypothesis starts again from the one the operator saw and corrected: its map (the
+    // one the edits were judged on) and its path, shared copy-on-write. The other hypotheses'
+    // maps hold their own versions of the error, which no edit covers.
+    const Particle shown = m_particles[m_best];
     RbpfRng rng = RbpfRng::stream(m_opts.seed, m_scan_index, m_particles.size() + 1);
     for (std::size_t i = 0; i < m_particles.size(); ++i) {
         Particle& p = m_particles[i];
+        p = shown;
         p.pose = i == 0 ? pose
                         : Pose2D{pose.x + rng.gaussian(0.02), pose.y + rng.gaussian(0.02),
                                  normalizeAngle(pose.theta + rng.gaussian(0.01))};

@@ -346,7 +346,16 @@ private slots:
         RbpfMapper m(labParams(10), {4, 2});
         runScenario("lab", m, 30);
         const Pose2D target{3.0, -2.0, 1.0};
+        const OccupancyGrid shown = m.map();
+        const std::vector<TimedPose> path = m.trajectory();
         m.resetPose(target);
+        // Every hypothesis continues from the map and path the operator saw.
+        QVERIFY(m.map() == shown);
+        for (std::size_t p = 0; p < m.particlePoses().size(); ++p)
+            QVERIFY(m.particleMap(p) == shown);
+        const std::vector<TimedPose> after = m.trajectory();
+        QCOMPARE(after.size(), path.size());
+        QCOMPARE(after.back().pose.x, path.back().pose.x);
         for (const Pose2D& p : m.particlePoses()) {
             QVERIFY(std::hypot(p.x - target.x, p.y - target.y) < 0.2);
             QVERIFY(std::abs(normalizeAngle(p.theta - target.theta)) < 0.1);
