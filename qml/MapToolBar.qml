@@ -26,6 +26,7 @@ ToolBar {
             objectName: "sendButton"
             text: bar.session.editLayer.pendingCount > 0
                   ? qsTr("Send map (%1)").arg(bar.session.editLayer.pendingCount) : qsTr("Send map")
+            widestText: qsTr("Send map (%1)").arg(88888)
             tip: qsTr("Send the edit layer to the merger")
             highlighted: bar.session.editLayer.pendingCount > 0
             onClicked: bar.session.sendMap()
@@ -187,6 +188,7 @@ ToolBar {
         ToolButtonText {
             objectName: "playButton"
             text: bar.session.paused ? qsTr("Play") : qsTr("Pause")
+            widestText: qsTr("Pause")
             tip: qsTr("Pause or resume the robot (Space)")
             onClicked: bar.session.paused = !bar.session.paused
         }

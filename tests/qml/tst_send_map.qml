@@ -69,10 +69,23 @@ Item {
             compare(session.editLayer.count, 8);
             compare(session.editLayer.pendingCount, 8);
 
+            // The toolbar keeps its layout while labels change (no button moves under the
+            // pointer): the same x for Play / Pause whatever the count on Send.
+            const send = findChild(toolbar, "sendButton");
+            const play = findChild(toolbar, "playButton");
+            const sendWidth = send.width, playX = play.x, playY = play.y;
+            verify(send.text.indexOf("(8)") > 0, send.text);
             const revision = session.editLayer.revision;
-            mouseClick(findChild(toolbar, "sendButton"));
+            mouseClick(send);
             compare(session.lastSentCount, 8);
             compare(session.editLayer.pendingCount, 0);
+            compare(send.text, "Send map");
+            compare(send.width, sendWidth);
+            session.paused = false;
+            compare(play.text, "Pause");
+            compare(play.x, playX);
+            compare(play.y, playY);
+            session.paused = true;
             tryCompare(session, "acknowledgedRevision", revision, 5000);
             for (const p of added) compare(session.sentEditAt(p.c.x, p.c.y), 100);
             for (const p of deleted) compare(session.sentEditAt(p.c.x, p.c.y), -100);
