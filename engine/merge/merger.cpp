@@ -1,6 +1,5 @@
 #include "merge/merger.h"
 
-#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -8,16 +7,14 @@
 namespace augmap {
 namespace {
 
-// Table I for u = 0, indexed by g + 128 (only -1..100 valid).
-constexpr std::array<MergedCell, 256> makeUneditedTable() {
-    std::array<MergedCell, 256> t{};
-    for (int g = -1; g <= 100; ++g) t[static_cast<std::size_t>(g + 128)] = mergeCell(g, kEditNone);
-    return t;
-}
-constexpr auto kUnedited = makeUneditedTable();
-
 void validateRobotMap(const OccupancyGrid& g) {
     const auto& d = g.data();
+    // One branch-free pass over the grid (it vectorises); the bad cell is looked for only then.
+    const std::int8_t* p = d.data();
+    const std::size_t n = d.size();
+    int bad = 0;
+    for (std::size_t i = 0; i < n; ++i) bad |= !isValidOccupancy(p[i]);
+    if (!bad) return;
     for (std::size_t i = 0; i < d.size(); ++i) {
         if (!isValidOccupancy(d[i])) {
             const CellIndex c = g.info().cellAt(i);
@@ -62,11 +59,14 @@ MergeResult Merger::merge(const OccupancyGrid& g) const {
     const auto& gd = g.data();
     auto& md = r.m.mutableData();
     auto& hd = r.h.mutableData();
-    for (std::size_t i = 0; i < gd.size(); ++i) {
-        const MergedCell c = kUnedited[static_cast<std::size_t>(gd[i] + 128)];
-        md[i] = c.m;
-        hd[i] = c.h;
-    }
+    // Table I for u = 0 on every cell, M and H in separate passes so that each vectorises (raw
+    // pointers and a fixed count: int8 stores could otherwise alias the vectors' own fields).
+    const std::int8_t* gp = gd.data();
+    std::int8_t* mp = md.data();
+    std::int8_t* hp = hd.data();
+    const std::size_t n = gd.size();
+    for (std::size_t i = 0; i < n; ++i) mp[i] = mergeCell(gp[i], kEditNone).m;
+    for (std::size_t i = 0; i < n; ++i) hp[i] = mergeCell(gp[i], kEditNone).h;
     r.edited.reserve(m_edits->size());
     for (const auto& [w, u] : m_edits->cells()) {
         const CellIndex c = info.fromWorldCell(w);

@@ -4,6 +4,9 @@ target_link_libraries(bench_rbpf PRIVATE augmap_engine augmap_warnings ${OpenCV_
 target_include_directories(bench_rbpf SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(bench_rbpf PRIVATE AUGMAP_SHARED_DATA="${AUGMAP_SHARED_DATA}")
 
+add_executable(bench_merge bench_merge.cpp)
+target_link_libraries(bench_merge PRIVATE augmap_engine augmap_warnings)
+
 if(AUGMAP_BUILD_APP)
     add_executable(bench_tile_grid bench_tile_grid.cpp)
     set_target_properties(bench_tile_grid PROPERTIES AUTOMOC ON)
