@@ -10,6 +10,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include "core/process_stats.h"
 
 Q_IMPORT_QML_PLUGIN(Augmap_CorePlugin)
 Q_IMPORT_QML_PLUGIN(Augmap_UiPlugin)
@@ -27,6 +28,7 @@ bool haveDisplay() {
 }  // namespace
 
 int main(int argc, char* argv[]) {
+    augmap::keepLargeBlocksInHeap();
     for (int i = 1; i < argc; ++i) {
         const QByteArray a(argv[i]);
         if (a == "--version" || a == "-v") {

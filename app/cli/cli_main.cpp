@@ -7,6 +7,7 @@
 #include "cli_args.h"
 #include "cli_merge.h"
 #include "cli_run.h"
+#include "core/process_stats.h"
 
 namespace {
 
@@ -29,6 +30,7 @@ constexpr const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+    augmap::keepLargeBlocksInHeap();
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
         std::fputs(kUsage, argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;

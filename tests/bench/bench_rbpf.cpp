@@ -59,6 +59,7 @@ void writePng(const OccupancyGrid& g, const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    augmap::keepLargeBlocksInHeap();
     std::string log = std::string(AUGMAP_SHARED_DATA) + "/mit-csail/mit-csail.clf.gz";
     std::string reference = std::string(AUGMAP_SHARED_DATA) + "/mit-csail/csail-corrected.log.gz";
     std::string png, dump;

@@ -12,11 +12,13 @@
 #include <numeric>
 #include <vector>
 
+#include "core/process_stats.h"
 #include "mapper_worker.h"
 
 using namespace augmap;
 
 int main(int argc, char** argv) {
+    augmap::keepLargeBlocksInHeap();
     QCoreApplication app(argc, argv);
     qRegisterMetaType<MapSnapshotPtr>();
     qRegisterMetaType<SourceSpecPtr>();

@@ -13,6 +13,7 @@
 #include <random>
 #include <vector>
 
+#include "core/process_stats.h"
 #include "session_controller.h"
 #include "tile_grid_item.h"
 
@@ -52,6 +53,7 @@ Stats stats(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    augmap::keepLargeBlocksInHeap();
     qputenv("QSG_RENDER_LOOP", "basic");  // frames in lock step with this thread: measurable
     QGuiApplication app(argc, argv);
     const int frames = argc > 1 ? std::max(50, std::atoi(argv[1])) : 600;
