@@ -24,11 +24,14 @@ for s in $scenarios; do
     cp "$out/$s-edited-1/edited.png" "$here/$s-edited.png"
 done
 # Pose correction with the odometry-only mapper, which cannot recover from the slip itself.
-"$cli" run --scenario lab-slip --mapper odometry --out "$out/lab-slip-odometry-robot" --quiet 2>/dev/null
-"$cli" run --scenario lab-slip --mapper odometry --edits "$root/resources/scenarios/edits/lab-slip.json" \
-    --out "$out/lab-slip-odometry-edited" --quiet 2>/dev/null
-cp "$out/lab-slip-odometry-robot/robot.png" "$here/lab-slip-odometry-robot.png"
-cp "$out/lab-slip-odometry-edited/edited.png" "$here/lab-slip-odometry-edited.png"
+# Its runs are short (0.4 s), so they are repeated 3 times as often.
+for k in $(seq 1 $((3 * repeat))); do
+    "$cli" run --scenario lab-slip --mapper odometry --out "$out/lab-slip-odometry-robot-$k" --quiet 2>/dev/null
+    "$cli" run --scenario lab-slip --mapper odometry --edits "$root/resources/scenarios/edits/lab-slip.json" \
+        --out "$out/lab-slip-odometry-edited-$k" --quiet 2>/dev/null
+done
+cp "$out/lab-slip-odometry-robot-1/robot.png" "$here/lab-slip-odometry-robot.png"
+cp "$out/lab-slip-odometry-edited-1/edited.png" "$here/lab-slip-odometry-edited.png"
 python3 - "$out" "$repeat" $scenarios <<'PY'
 import json, statistics, sys
 out, repeat, scenarios = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
@@ -38,8 +41,9 @@ print("| scenario | F1 robot only | F1 before edits | F1 after edits | F1 end | 
 print("|---|---|---|---|---|---|---|---|---|---|")
 rows = [(s, [f"{out}/{s}-robot-{k}" for k in range(1, repeat + 1)],
          [f"{out}/{s}-edited-{k}" for k in range(1, repeat + 1)]) for s in scenarios]
-rows.append(("lab-slip (odometry mapper)", [f"{out}/lab-slip-odometry-robot"],
-             [f"{out}/lab-slip-odometry-edited"]))
+rows.append(("lab-slip (odometry mapper)",
+             [f"{out}/lab-slip-odometry-robot-{k}" for k in range(1, 3 * repeat + 1)],
+             [f"{out}/lab-slip-odometry-edited-{k}" for k in range(1, 3 * repeat + 1)]))
 for name, plain, edited in rows:
     r, e = m(plain[0]), m(edited[0])
     a = e["accuracy"]
