@@ -285,6 +285,15 @@ void SessionController::setMapperName(const QString& name) {
     emit stateChanged();
 }
 
+QString SessionController::scenarioDescription(const QString& name) const {
+    try {
+        return QString::fromStdString(
+            loadScenario(findScenario(name.toStdString(), m_spec.scenario_dirs)).description);
+    } catch (const std::exception&) {
+        return {};  // the menu shows the name alone; starting it reports the error
+    }
+}
+
 QStringList SessionController::scenarios() const {
     QStringList names;
     for (const std::string& n : listScenarios(m_spec.scenario_dirs))

@@ -127,6 +127,8 @@ public:
 
     // Starts the simulated scenario `name` (e.g. "lab") or a scenario file path.
     Q_INVOKABLE void startScenario(const QString& name);
+    // The scenario's one-line description for the operator; empty when it cannot be read.
+    Q_INVOKABLE QString scenarioDescription(const QString& name) const;
     // Opens and replays a CARMEN log (path or file:// URL).
     Q_INVOKABLE void openLog(const QString& pathOrUrl);
     Q_INVOKABLE void play() { setPaused(false); }

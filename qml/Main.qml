@@ -72,9 +72,19 @@ ApplicationWindow {
                 Instantiator {
                     model: sessionController.scenarios
                     delegate: MenuItem {
+                        id: scenarioItem
                         required property string modelData
+                        readonly property string description:
+                            sessionController.scenarioDescription(modelData)
                         text: modelData
                         onTriggered: sessionController.startScenario(modelData)
+                        ToolTip {  // what the scenario shows, wrapped to a readable width
+                            visible: scenarioItem.hovered && scenarioItem.description.length > 0
+                            delay: 300
+                            text: scenarioItem.description
+                            x: scenarioItem.width + 4
+                            width: Math.min(implicitWidth, 420)
+                        }
                     }
                     onObjectAdded: (index, object) => scenarioMenu.insertItem(index, object)
                     onObjectRemoved: (index, object) => scenarioMenu.removeItem(object)

@@ -47,6 +47,14 @@ private slots:
         QVERIFY(m_dir.isValid());
         qputenv("AUGMAP_STATE_DIR", m_dir.filePath("state").toUtf8());
     }
+    void scenarioMenuShowsDescriptions() {
+        SessionController s;
+        QVERIFY(s.scenarios().contains(QStringLiteral("lab-slip")));
+        const QString d = s.scenarioDescription(QStringLiteral("lab-slip"));
+        QVERIFY2(d.contains(QStringLiteral("56 deg")) && d.contains(QStringLiteral("no IMU")),
+                 qPrintable(d));
+        QVERIFY(s.scenarioDescription(QStringLiteral("no-such-scenario")).isEmpty());
+    }
 
     void acknowledgedEditsSurviveACrash() {
         EditLayer expected(0.05);
