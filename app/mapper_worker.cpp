@@ -93,9 +93,9 @@ void MapperWorker::applyEditChanges(EditChangesPtr changes, double resolution, q
     acknowledgeEdits(revision);
 }
 
-void MapperWorker::resetPose(Pose2D pose) {
+void MapperWorker::resetPose(Pose2D pose, double stamp) {
     if (!m_pipeline) return;
-    m_pipeline->resetPose(pose);
+    m_pipeline->resetPose(pose, stamp >= 0.0 ? std::optional<double>(stamp) : std::nullopt);
     if (m_pipeline->scansProcessed() > 0) emitSnapshot(m_pipeline->publish());
 }
 

@@ -32,8 +32,9 @@ public slots:
     // Playback speed relative to sensor time; 0 means as fast as possible.
     void setSpeed(double factor);
     void setPaused(bool paused);
-    // Operator pose correction; publishes at once.
-    void resetPose(augmap::Pose2D pose);
+    // Operator pose correction: the robot was at `pose` at sensor time `stamp` (now when
+    // negative); publishes at once.
+    void resetPose(augmap::Pose2D pose, double stamp = -1.0);
     // Stops the run and releases the source.
     void stop();
 

@@ -495,8 +495,8 @@ bool SessionController::exportMapPicture(const QString& pathOrUrl) {
         [&] { writeMapPicture(currentMerge().h, fsPath(pathOrUrl), &m_edits.layer()); });
 }
 
-void SessionController::correctPose(double x, double y, double theta) {
-    emit poseOut(Pose2D{x, y, theta});
+void SessionController::correctPose(double x, double y, double theta, double stamp) {
+    emit poseOut(Pose2D{x, y, theta}, stamp);
     emit poseCorrectionRequested();
 }
 

@@ -139,7 +139,9 @@ public:
     // Sends the whole edit layer to the merger.
     Q_INVOKABLE void sendMap();
     // Operator pose correction (map frame).
-    Q_INVOKABLE void correctPose(double x, double y, double theta);
+    // The robot is at (x, y, theta) in the map frame; with `stamp` (sensor time, >= 0), it was
+    // there at that time (the time of the map the operator corrected on).
+    Q_INVOKABLE void correctPose(double x, double y, double theta, double stamp = -1.0);
     // Writes the session (robot map, edit layer, keepout, trajectory, settings) atomically.
     Q_INVOKABLE bool saveSession(const QString& pathOrUrl);
     // Opens a session: shows its map with its edits and maps on over it from where it ended.
@@ -180,7 +182,7 @@ signals:
     void editChangesOut(augmap::EditChangesPtr changes, double resolution, quint64 revision);
     void speedOut(double factor);
     void pausedOut(bool paused);
-    void poseOut(augmap::Pose2D pose);
+    void poseOut(augmap::Pose2D pose, double stamp);
 
 private:
     void onSnapshot(MapSnapshotPtr s);

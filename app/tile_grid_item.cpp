@@ -156,6 +156,10 @@ void TileGridItem::setViewY(double y) {
 }
 
 void TileGridItem::onSnapshot() {
+    if (m_dragging) {
+        m_snapshot_waiting = true;
+        return;
+    }
     MapSnapshotPtr next = m_session ? m_session->viewSnapshot() : nullptr;
     if (next == m_snapshot) return;
     MapSnapshotPtr prev = std::move(m_snapshot);
@@ -353,7 +357,7 @@ int TileGridItem::applyDrag(double x0, double y0, double x1, double y1, bool alt
         const double theta = std::hypot(x1 - x0, y1 - y0) >= 5.0
                                  ? std::atan2(b.y() - a.y(), b.x() - a.x())
                                  : m_snapshot->pose.theta;
-        m_session->correctPose(a.x(), a.y(), theta);
+        m_session->correctPose(a.x(), a.y(), theta, m_snapshot->stamp);  // where it was then
         return 1;
     }
     EditLayerModel* model = m_session->editLayer();
@@ -478,7 +482,21 @@ void TileGridItem::mouseReleaseEvent(QMouseEvent* e) {
         update();
     }
     m_painting = m_panning = false;
+    showWaitingSnapshot();
     e->accept();
+}
+
+void TileGridItem::mouseUngrabEvent() {
+    if (m_painting && strokeModel()) strokeModel()->endStroke();
+    m_dragging = m_painting = m_panning = false;  // the drag was taken away: nothing applied
+    showWaitingSnapshot();
+    update();
+}
+
+void TileGridItem::showWaitingSnapshot() {
+    if (!m_snapshot_waiting) return;
+    m_snapshot_waiting = false;
+    onSnapshot();
 }
 
 void TileGridItem::hoverMoveEvent(QHoverEvent* e) {

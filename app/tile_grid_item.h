@@ -39,6 +39,8 @@ class TileGridItem : public QQuickItem {
     Q_PROPERTY(int mapWidth READ mapWidth NOTIFY mapChanged)
     Q_PROPERTY(int mapHeight READ mapHeight NOTIFY mapChanged)
     Q_PROPERTY(double resolution READ resolution NOTIFY mapChanged)
+    // Publication count of the map shown (it holds still while a region or pose drag is on).
+    Q_PROPERTY(int shownMapUpdates READ shownMapUpdates NOTIFY mapChanged)
     Q_PROPERTY(bool cursorInside READ cursorInside NOTIFY cursorChanged)
     Q_PROPERTY(int cursorCellX READ cursorCellX NOTIFY cursorChanged)
     Q_PROPERTY(int cursorCellY READ cursorCellY NOTIFY cursorChanged)
@@ -78,6 +80,9 @@ public:
     void setViewY(double y);
     bool gridLinesVisible() const { return m_scale >= kGridLineScale; }
     bool hasMap() const { return m_snapshot != nullptr; }
+    int shownMapUpdates() const {
+        return m_snapshot ? static_cast<int>(m_snapshot->map_updates) : 0;
+    }
     int mapWidth() const { return m_snapshot ? m_snapshot->merged->width() : 0; }
     int mapHeight() const { return m_snapshot ? m_snapshot->merged->height() : 0; }
     double resolution() const { return m_snapshot ? m_snapshot->merged->info().resolution : 0.0; }
@@ -134,6 +139,7 @@ protected:
     void mousePressEvent(QMouseEvent* e) override;
     void mouseMoveEvent(QMouseEvent* e) override;
     void mouseReleaseEvent(QMouseEvent* e) override;
+    void mouseUngrabEvent() override;
     void hoverMoveEvent(QHoverEvent* e) override;
     void hoverLeaveEvent(QHoverEvent* e) override;
     void wheelEvent(QWheelEvent* e) override;
@@ -143,6 +149,7 @@ protected:
 
 private:
     void onSnapshot();
+    void showWaitingSnapshot();
     // Removes the tile nodes (render thread, in updatePaintNode).
     void clearTiles(QSGNode* tile_parent);
     void onEditCells(const std::vector<WorldCell>& cells);
@@ -165,6 +172,9 @@ private:
     double m_brush_radius = 0.0;
     DisplayMode m_display_mode = DisplayMode::Merged;
     bool m_dragging = false;
+    // A snapshot arrived during a drag: the view holds still under the drag (the pose tool's
+    // scan preview and the press point refer to the map shown) and shows it on release.
+    bool m_snapshot_waiting = false;
     QPointF m_drag_start, m_drag_end;
     double m_scale = 4.0;
     double m_view_x = 0.0, m_view_y = 0.0;

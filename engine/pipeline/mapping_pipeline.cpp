@@ -1,5 +1,7 @@
 #include "pipeline/mapping_pipeline.h"
 
+#include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 namespace augmap {
@@ -35,6 +37,9 @@ std::optional<MapUpdate> MappingPipeline::step() {
         } else {
             m_mapper->addScan(*scan);
         }
+        m_recent_odom.emplace_back(scan->stamp, scan->odom);
+        while (m_recent_odom.size() > 1 && m_recent_odom.front().first < scan->stamp - 60.0)
+            m_recent_odom.pop_front();
         m_last_scan = std::move(*scan);
         ++m_scans;
         scanned = true;
@@ -49,6 +54,18 @@ std::optional<MapUpdate> MappingPipeline::step() {
         m_stamp <= m_last_publish && m_scans - m_scans_at_publish >= m_cfg.stalled_clock_scans;
     if (m_stamp - m_last_publish >= m_cfg.publish_period || clock_stalled) return publish();
     return std::nullopt;
+}
+
+void MappingPipeline::resetPose(const Pose2D& p, std::optional<double> stamp) {
+    Pose2D now = p;
+    if (stamp && !m_recent_odom.empty() && *stamp >= m_recent_odom.front().first) {
+        // The last scan at or before `stamp`, and the odometry travelled since.
+        auto it = std::upper_bound(m_recent_odom.begin(), m_recent_odom.end(), *stamp,
+                                   [](double t, const auto& e) { return t < e.first; });
+        const Pose2D& then = std::prev(it)->second;
+        now = p.compose(then.between(m_recent_odom.back().second));
+    }
+    m_mapper->resetPose(now);
 }
 
 void MappingPipeline::resumeFrom(OccupancyGrid prior, std::vector<TimedPose> trajectory,

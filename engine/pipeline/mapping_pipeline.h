@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <span>
@@ -60,7 +61,11 @@ public:
         m_merger.applyChanges(c, resolution);
         m_edits_changed = true;
     }
-    void resetPose(const Pose2D& p) { m_mapper->resetPose(p); }
+    // Operator pose correction. Without `stamp` the robot is at `p` now. With it, the robot was
+    // at `p` at that sensor time (the map the operator corrected on was that old, while the
+    // robot kept moving): the pose now is `p` carried forward by the wheel odometry since then.
+    // A stamp older than the odometry kept (the last 60 s) or unknown is taken as now.
+    void resetPose(const Pose2D& p, std::optional<double> stamp = std::nullopt);
     // Resumes a saved session: readings before `stamp` are skipped unmapped; at the first scan
     // from `stamp` on, the mapper starts at the trajectory's last pose and maps on over `prior`
     // (its known cells enter every hypothesis's map). Published trajectories start with
@@ -86,6 +91,7 @@ private:
     std::size_t m_publications = 0;
     std::size_t m_scans_at_publish = 0;
     LaserScan m_last_scan;
+    std::deque<std::pair<double, Pose2D>> m_recent_odom;  // (stamp, odometry) of recent scans
     struct Resume {
         OccupancyGrid prior;
         double stamp = 0.0;

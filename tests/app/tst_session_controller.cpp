@@ -47,6 +47,29 @@ private slots:
         QVERIFY(m_dir.isValid());
         qputenv("AUGMAP_STATE_DIR", m_dir.filePath("state").toUtf8());
     }
+    // A pose set on a map 3 s old reaches the mapper as that old: carried forward by the
+    // odometry the robot drove since, not applied as where it is now.
+    void poseCorrectionCarriesTheShownMapsTime() {
+        SessionController s;
+        startLab(s);
+        const MapSnapshotPtr then = s.latestSnapshot();
+        s.setPaused(false);
+        QTRY_VERIFY_WITH_TIMEOUT(s.latestSnapshot()->stamp >= then->stamp + 3.0, 30000);
+        s.setPaused(true);
+        QTest::qWait(50);
+        const MapSnapshotPtr now = s.latestSnapshot();
+        const Pose2D moved = then->pose.between(now->pose);
+        QVERIFY(std::hypot(moved.x, moved.y) > 0.5);
+        const Pose2D corrected = then->pose.compose({0.3, 0.2, -0.1});
+        s.correctPose(corrected.x, corrected.y, corrected.theta, then->stamp);
+        QTRY_VERIFY_WITH_TIMEOUT(s.latestSnapshot() != now, 5000);
+        const Pose2D expected = corrected.compose(moved);
+        const Pose2D got = s.latestSnapshot()->pose;
+        QVERIFY2(
+            std::hypot(got.x - expected.x, got.y - expected.y) < 1e-6,
+            qPrintable(
+                QString("%1 %2 vs %3 %4").arg(got.x).arg(got.y).arg(expected.x).arg(expected.y)));
+    }
     void scenarioMenuShowsDescriptions() {
         SessionController s;
         QVERIFY(s.scenarios().contains(QStringLiteral("lab-slip")));

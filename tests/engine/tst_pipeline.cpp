@@ -65,6 +65,32 @@ private slots:
         for (std::size_t i = 1; i < scans.size(); ++i) QVERIFY(scans[i] - scans[i - 1] <= 20);
     }
 
+    // The operator corrected the pose on a map that was 3 s old while the robot drove on: the
+    // correction holds for then, and the pose now follows from it by the odometry since.
+    void poseCorrectionForAnEarlierTimeIsCarriedForward() {
+        auto p = labPipeline(SourceSpec::MapperKind::Odometry);
+        std::optional<MapUpdate> then;
+        while (!then || then->stamp < 20.0) then = p->step();
+        std::optional<MapUpdate> now;
+        while (!now || now->stamp < then->stamp + 3.0) now = p->step();
+        const Pose2D moved = then->pose.between(now->pose);
+        QVERIFY(std::hypot(moved.x, moved.y) > 0.5);  // the robot did drive on
+        const Pose2D corrected = then->pose.compose({0.4, -0.2, 0.15});
+        p->resetPose(corrected, then->stamp);
+        const Pose2D expected = corrected.compose(moved);
+        const Pose2D got = p->publish().pose;
+        QVERIFY2(
+            std::hypot(got.x - expected.x, got.y - expected.y) < 1e-6,
+            qPrintable(
+                QString("%1 %2 vs %3 %4").arg(got.x).arg(got.y).arg(expected.x).arg(expected.y)));
+        QVERIFY(std::abs(normalizeAngle(got.theta - expected.theta)) < 1e-9);
+        // Without a time, or with one older than the odometry kept, the pose is for now.
+        p->resetPose(corrected);
+        QCOMPARE(p->publish().pose.x, corrected.x);
+        p->resetPose(corrected, -1000.0);
+        QCOMPARE(p->publish().pose.x, corrected.x);
+    }
+
     void editsStayInForceAndEnterTheMapper() {
         auto p = labPipeline(SourceSpec::MapperKind::Odometry);
         std::optional<MapUpdate> u;

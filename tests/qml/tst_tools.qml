@@ -152,6 +152,29 @@ Item {
             compare(spy.count, 1);
         }
 
+        // The robot maps on while the operator drags a pose: the view holds the map the drag
+        // started on, and shows the newer one when the drag ends.
+        function test_viewHoldsStillUnderADrag() {
+            grid.fitMap();
+            session.liveView = true;
+            grid.tool = TileGridItem.Pose;
+            const spy = Qt.createQmlObject('import QtTest; SignalSpy { signalName: "poseCorrectionRequested" }', root);
+            spy.target = session;
+            mousePress(grid, 300, 300);
+            mouseMove(grid, 320, 300);
+            const shown = grid.shownMapUpdates;
+            verify(shown > 0);
+            session.paused = false;
+            tryVerify(() => session.mapUpdates >= shown + 3, 10000);
+            session.paused = true;
+            wait(20);
+            compare(grid.shownMapUpdates, shown);
+            mouseMove(grid, 340, 300);
+            mouseRelease(grid, 340, 300);
+            compare(spy.count, 1);
+            tryVerify(() => grid.shownMapUpdates > shown, 2000);
+        }
+
         function test_displayModes() {
             grid.displayMode = TileGridItem.Robot;
             wait(30);
