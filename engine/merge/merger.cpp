@@ -7,6 +7,25 @@
 namespace augmap {
 namespace {
 
+// Table I for u = 0 in branch-free arithmetic, which vectorises: occupied -> 100, unknown -> M
+// -1 and H 0, free -> 0. Checked against mergeCell for every g below.
+constexpr std::int8_t uneditedM(std::int8_t g) {
+    return static_cast<std::int8_t>((g >= kOccupiedThreshold) * 100 - (g < 0));
+}
+constexpr std::int8_t uneditedH(std::int8_t g) {
+    return static_cast<std::int8_t>((g >= kOccupiedThreshold) * 100);
+}
+constexpr bool uneditedMatchesTableI() {
+    for (int g = -1; g <= 100; ++g) {
+        const MergedCell c = mergeCell(g, kEditNone);
+        if (uneditedM(static_cast<std::int8_t>(g)) != c.m ||
+            uneditedH(static_cast<std::int8_t>(g)) != c.h)
+            return false;
+    }
+    return true;
+}
+static_assert(uneditedMatchesTableI());
+
 void validateRobotMap(const OccupancyGrid& g) {
     const auto& d = g.data();
     // One branch-free pass over the grid (it vectorises); the bad cell is looked for only then.
@@ -29,6 +48,22 @@ void validateRobotMap(const OccupancyGrid& g) {
 
 void Merger::setEdits(EditLayer u) {
     m_edits = std::move(u);
+    m_placed.reset();
+}
+
+const Merger::Placed& Merger::placed(const GridInfo& info) const {
+    if (m_placed && m_placed->info.sameGeometry(info)) return *m_placed;
+    Placed p{info, {}, {}};
+    p.index.reserve(m_edits->size());
+    p.value.reserve(m_edits->size());
+    for (const auto& [w, u] : m_edits->cells()) {
+        const CellIndex c = info.fromWorldCell(w);
+        if (!info.contains(c)) continue;
+        p.index.push_back(info.index(c));
+        p.value.push_back(u);
+    }
+    m_placed = std::move(p);
+    return *m_placed;
 }
 
 void Merger::applyChanges(std::span<const EditChange> changes, double resolution) {
@@ -41,6 +76,7 @@ void Merger::applyChanges(std::span<const EditChange> changes, double resolution
                             " is not one of 0, 100, -100");
     }
     for (const auto& c : changes) m_edits->apply(c);
+    m_placed.reset();
 }
 
 MergeResult Merger::merge(const OccupancyGrid& g) const {
@@ -65,18 +101,16 @@ MergeResult Merger::merge(const OccupancyGrid& g) const {
     std::int8_t* mp = md.data();
     std::int8_t* hp = hd.data();
     const std::size_t n = gd.size();
-    for (std::size_t i = 0; i < n; ++i) mp[i] = mergeCell(gp[i], kEditNone).m;
-    for (std::size_t i = 0; i < n; ++i) hp[i] = mergeCell(gp[i], kEditNone).h;
-    r.edited.reserve(m_edits->size());
-    for (const auto& [w, u] : m_edits->cells()) {
-        const CellIndex c = info.fromWorldCell(w);
-        if (!info.contains(c)) continue;
-        const std::size_t i = info.index(c);
-        const MergedCell mc = mergeCell(gd[i], u);
-        md[i] = mc.m;
-        hd[i] = mc.h;
-        r.edited.push_back(i);
+    for (std::size_t i = 0; i < n; ++i) mp[i] = uneditedM(gp[i]);
+    for (std::size_t i = 0; i < n; ++i) hp[i] = uneditedH(gp[i]);
+    const Placed& p = placed(info);
+    for (std::size_t k = 0; k < p.index.size(); ++k) {
+        const std::size_t i = p.index[k];
+        const MergedCell mc = mergeCell(gp[i], p.value[k]);
+        mp[i] = mc.m;
+        hp[i] = mc.h;
     }
+    r.edited = p.index;
     return r;
 }
 

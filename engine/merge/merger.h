@@ -34,7 +34,17 @@ public:
     MergeResult merge(const OccupancyGrid& g) const;
 
 private:
+    // The edits as (grid index, value) for one geometry: rebuilt only when U or G's geometry
+    // changed, so a publication costs a pass over a flat array, not a hash walk per edit.
+    struct Placed {
+        GridInfo info;
+        std::vector<std::size_t> index;
+        std::vector<std::int8_t> value;
+    };
+    const Placed& placed(const GridInfo& info) const;
+
     std::optional<EditLayer> m_edits;
+    mutable std::optional<Placed> m_placed;  // a cache; the merger belongs to one thread
 };
 
 }  // namespace augmap
