@@ -194,13 +194,24 @@ int runRun(int argc, char** argv) {
                      pipeline->mapper().name().c_str());
 
     const auto* sim = dynamic_cast<const SimulatorSource*>(&pipeline->source());
-    double eval_seconds = 0.0;  // time spent scoring maps, not mapping
-    const auto score = [&](const OccupancyGrid& m) {
+    // Time that is not mapping: scoring maps against the ground truth, and the operator's side
+    // of each edit action (working out its cells and tile clicks; the app does that on the UI
+    // thread). Wall and CPU seconds each.
+    struct Aside {
+        double wall = 0.0, cpu = 0.0;
+    } eval_time, action_time;
+    const auto timed = [](Aside& into, const auto& f) {
         const auto t0 = std::chrono::steady_clock::now();
-        const MapAccuracy a = computeMapAccuracy(m, sim->groundTruth(), *mapFrameInWorld(*sim));
-        eval_seconds +=
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        return a;
+        const double c0 = processCpuSeconds();
+        auto result = f();
+        into.cpu += processCpuSeconds() - c0;
+        into.wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return result;
+    };
+    const auto score = [&](const OccupancyGrid& m) {
+        return timed(eval_time, [&] {
+            return computeMapAccuracy(m, sim->groundTruth(), *mapFrameInWorld(*sim));
+        });
     };
     std::optional<MapAccuracy> before_edits, after_edits;
     std::size_t last_edit_publication = 0;
@@ -232,7 +243,9 @@ int runRun(int argc, char** argv) {
                 const MapUpdate& latest = u ? *u : *last;
                 if (sim && !before_edits)
                     before_edits = score(navigationMap(*latest.robot, pipeline->merger()));
-                if (player->applyDue(*pipeline, u ? u->robot.get() : nullptr, elapsed) > 0) {
+                if (timed(action_time, [&] {
+                        return player->applyDue(*pipeline, u ? u->robot.get() : nullptr, elapsed);
+                    }) > 0) {
                     u = pipeline->publish();  // the edits take effect now, as after "Send map"
                     last_edit_publication = u->map_updates;
                     map_after_edits = u->robot->info();
@@ -310,9 +323,12 @@ int runRun(int argc, char** argv) {
         if (after_edits) acc["after_edits"] = accuracyJson(*after_edits);
         metrics["accuracy"] = std::move(acc);
     }
-    // Scoring during the run (before / after edits) is inside wall_seconds; mapping alone:
-    metrics["evaluation_seconds"] = eval_seconds;
-    metrics["mapping_wall_seconds"] = wall - eval_seconds;
+    // Scoring (before / after edits) and the script's actions are inside wall_seconds and
+    // cpu_seconds; mapping alone:
+    metrics["evaluation_seconds"] = eval_time.wall;
+    metrics["edit_actions_seconds"] = action_time.wall;
+    metrics["mapping_wall_seconds"] = wall - eval_time.wall - action_time.wall;
+    metrics["mapping_cpu_seconds"] = cpu - eval_time.cpu - action_time.cpu;
     if (player) {
         const EditLayer none(final_update.robot->info().resolution);
         metrics["edits_file"] = player->script().file;

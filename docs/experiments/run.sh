@@ -37,7 +37,7 @@ import json, statistics, sys
 out, repeat, scenarios = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
 def m(path): return json.load(open(path + "/metrics.json"))
 print("| scenario | F1 robot only | F1 before edits | F1 after edits | F1 end | actions | "
-      "tile clicks | CPU s without / with edits | overhead | wall s without / with edits |")
+      "tile clicks | mapping CPU s without / with edits | overhead | mapping wall s without / with edits |")
 print("|---|---|---|---|---|---|---|---|---|---|")
 rows = [(s, [f"{out}/{s}-robot-{k}" for k in range(1, repeat + 1)],
          [f"{out}/{s}-edited-{k}" for k in range(1, repeat + 1)]) for s in scenarios]
@@ -48,7 +48,7 @@ for name, plain, edited in rows:
     r, e = m(plain[0]), m(edited[0])
     a = e["accuracy"]
     med = lambda runs, key: statistics.median(m(p)[key] for p in runs)
-    c0, c1 = med(plain, "cpu_seconds"), med(edited, "cpu_seconds")
+    c0, c1 = med(plain, "mapping_cpu_seconds"), med(edited, "mapping_cpu_seconds")
     w0, w1 = med(plain, "mapping_wall_seconds"), med(edited, "mapping_wall_seconds")
     print(f"| {name} | {r['accuracy']['end']['f1']:.4f} | {a['before_edits']['f1']:.4f} | "
           f"{a['after_edits']['f1']:.4f} | {a['end']['f1']:.4f} | {e['actions']} | "

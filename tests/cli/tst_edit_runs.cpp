@@ -64,6 +64,10 @@ private slots:
         QVERIFY(end >= 0.95);
         QCOMPARE(m["actions"].get<std::size_t>(), m["actions_in_script"].get<std::size_t>());
         QVERIFY(m["edits_in_force_at_end"].get<bool>());
+        // Mapping time leaves out the scoring and the script's own work on its actions.
+        QVERIFY(m["edit_actions_seconds"].get<double>() > 0.0);
+        QVERIFY(m["mapping_cpu_seconds"].get<double>() < m["cpu_seconds"].get<double>());
+        QVERIFY(m["mapping_wall_seconds"].get<double>() < m["wall_seconds"].get<double>());
         QVERIFY(m["edits_checked_after_updates"].get<int>() >= 100);
         // Region tools: at most a tenth of the single-tile clicks the same fix takes.
         QVERIFY(m["actions"].get<int>() * 10 <= m["tile_clicks_equivalent"].get<int>());
