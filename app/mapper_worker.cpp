@@ -8,7 +8,6 @@
 
 namespace augmap {
 namespace {
-constexpr int kTileSize = 256;
 constexpr qint64 kTickBudgetMs = 15;  // keep the worker's event loop responsive to edits
 constexpr std::size_t kMaxLiveAccuracyCells = 4'000'000;
 }  // namespace
@@ -137,7 +136,7 @@ void MapperWorker::emitSnapshot(MapUpdate&& u) {
                     const std::shared_ptr<const OccupancyGrid>& before_source,
                     const std::shared_ptr<const TiledGrid>& before) {
         if (now == before_source && before) return before;
-        return std::make_shared<const TiledGrid>(*now, before.get(), kTileSize);
+        return std::make_shared<const TiledGrid>(*now, before.get());
     };
     s->robot = tiled(u.robot, m_prev_robot_source, m_prev_robot);
     s->merged = tiled(u.merged, m_prev_merged_source, m_prev_merged);

@@ -182,7 +182,8 @@ private:
 
     // Rendering state (touched in updatePaintNode only, with the GUI thread blocked).
     std::vector<QSGSimpleTextureNode*> m_tiles;  // one per tile, owned by the scene graph
-    int m_tiles_x = 0, m_tiles_y = 0, m_tile_size = 256;
+    // Texture tiles are the snapshots' shared tiles (TiledGrid's default size).
+    int m_tiles_x = 0, m_tiles_y = 0, m_tile_size = kDefaultTileSize;
     GridInfo m_tile_geometry;
     std::vector<char> m_tile_dirty;  // pending re-uploads, set on the GUI thread
     bool m_all_dirty = true;
