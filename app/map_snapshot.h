@@ -23,7 +23,8 @@ struct MapSnapshot {
     Pose2D pose;
     std::shared_ptr<const std::vector<TimedPose>> trajectory;
     std::vector<std::pair<float, float>> scan_points;  // world coordinates of the last scan's hits
-    double stamp = 0.0;
+    double stamp = 0.0;        // sensor time (a log's own clock: Unix seconds for CARMEN logs)
+    double start_stamp = 0.0;  // sensor time of the run's first reading
     std::size_t scans_processed = 0;
     std::size_t map_updates = 0;
     std::uint64_t run_id = 0;          // SourceSpec::run_id of the run that produced it

@@ -153,6 +153,7 @@ void MapperWorker::emitSnapshot(MapUpdate&& u) {
                                     static_cast<float>(laser.y + scan.ranges[i] * std::sin(a)));
     }
     s->stamp = u.stamp;
+    s->start_stamp = u.start_stamp;
     s->scans_processed = u.scans_processed;
     s->map_updates = u.map_updates;
     s->run_id = m_run_id;

@@ -437,6 +437,7 @@ bool SessionController::openSession(const QString& pathOrUrl) {
     snap->trajectory = std::make_shared<const std::vector<TimedPose>>(s.trajectory);
     if (!s.trajectory.empty()) snap->pose = s.trajectory.back().pose;
     snap->stamp = stamp;
+    snap->start_stamp = s.trajectory.empty() ? stamp : s.trajectory.front().stamp;
     presentSnapshot(snap);
     sendMap();
     m_unsaved = false;

@@ -37,6 +37,9 @@ class SessionController : public QObject {
     Q_PROPERTY(QString lastError READ lastError NOTIFY errorOccurred)
     Q_PROPERTY(bool hasLatest READ hasLatest NOTIFY latestChanged)
     Q_PROPERTY(double sensorTime READ sensorTime NOTIFY latestChanged)
+    // Seconds since the run's first reading (what the status bar shows; a CARMEN log's own
+    // clock is Unix time).
+    Q_PROPERTY(double runTime READ runTime NOTIFY latestChanged)
     Q_PROPERTY(int scansProcessed READ scansProcessed NOTIFY latestChanged)
     Q_PROPERTY(int mapUpdates READ mapUpdates NOTIFY latestChanged)
     Q_PROPERTY(double progress READ progress NOTIFY latestChanged)
@@ -93,6 +96,7 @@ public:
     QString lastError() const { return m_last_error; }
     bool hasLatest() const { return m_latest != nullptr; }
     double sensorTime() const { return m_latest ? m_latest->stamp : 0.0; }
+    double runTime() const { return m_latest ? m_latest->stamp - m_latest->start_stamp : 0.0; }
     int scansProcessed() const {
         return m_latest ? static_cast<int>(m_latest->scans_processed) : 0;
     }

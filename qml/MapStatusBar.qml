@@ -34,7 +34,7 @@ ToolBar {
         }
         Label {
             objectName: "timeLabel"
-            text: qsTr("t = %1 s").arg(bar.session.sensorTime.toFixed(1))
+            text: qsTr("t = %1 s").arg(bar.session.runTime.toFixed(1))
         }
         Label {
             objectName: "scansLabel"

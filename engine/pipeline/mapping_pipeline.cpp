@@ -21,8 +21,9 @@ std::optional<MapUpdate> MappingPipeline::step() {
         return std::nullopt;
     }
     bool scanned = false;
+    const double t = std::visit([](const auto& v) { return v.stamp; }, *r);
+    if (!m_start_stamp) m_start_stamp = t;
     if (m_resume) {
-        const double t = std::visit([](const auto& v) { return v.stamp; }, *r);
         if (t < m_resume->stamp) {
             m_stamp = t;  // before the saved session's end: already mapped
             return std::nullopt;
@@ -124,6 +125,7 @@ MapUpdate MappingPipeline::publish() {
     u.trajectory.insert(u.trajectory.end(), now.begin(), now.end());
     u.last_scan = m_last_scan;
     u.stamp = m_stamp;
+    u.start_stamp = m_start_stamp.value_or(m_stamp);
     u.scans_processed = m_scans;
     u.map_updates = ++m_publications;
     u.health = m_mapper->health();

@@ -20,7 +20,8 @@ struct MapUpdate {
     Pose2D pose;
     std::vector<TimedPose> trajectory;
     LaserScan last_scan;
-    double stamp = 0.0;  // sensor time of the last reading in this update
+    double stamp = 0.0;        // sensor time of the last reading in this update
+    double start_stamp = 0.0;  // sensor time of the stream's first reading
     std::size_t scans_processed = 0;
     std::size_t map_updates = 0;  // count of published maps so far (this one included)
     MapperHealth health;
@@ -86,6 +87,7 @@ private:
     Merger m_merger;
     bool m_finished = false;
     double m_stamp = 0.0;
+    std::optional<double> m_start_stamp;
     double m_last_publish = -1e300;
     std::size_t m_scans = 0;
     std::size_t m_publications = 0;

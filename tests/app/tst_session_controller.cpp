@@ -70,6 +70,28 @@ private slots:
             qPrintable(
                 QString("%1 %2 vs %3 %4").arg(got.x).arg(got.y).arg(expected.x).arg(expected.y)));
     }
+    // A CARMEN log counts Unix seconds; the status bar's run time counts from its first line.
+    void runTimeCountsFromTheFirstReading() {
+        const QString log = m_dir.filePath("unix-clock.log");
+        {
+            std::ofstream out(log.toStdString());
+            for (int i = 0; i < 60; ++i) {
+                out << "FLASER 181";
+                for (int k = 0; k < 181; ++k) out << " 3.0";
+                const double x = 0.05 * i, t = 1134863807.0 + 0.2 * i;
+                out << ' ' << x << " 0 0 " << x << " 0 0 " << std::fixed << t << " host " << t
+                    << '\n';
+                out.unsetf(std::ios::fixed);
+            }
+        }
+        SessionController s;
+        s.setMapperName(QStringLiteral("odometry"));
+        s.setSpeed(0);
+        s.openLog(log);
+        QTRY_VERIFY_WITH_TIMEOUT(s.finished(), 30000);
+        QVERIFY(s.sensorTime() > 1.1e9);
+        QVERIFY2(std::abs(s.runTime() - 0.2 * 59) < 1e-6, qPrintable(QString::number(s.runTime())));
+    }
     void scenarioMenuShowsDescriptions() {
         SessionController s;
         QVERIFY(s.scenarios().contains(QStringLiteral("lab-slip")));

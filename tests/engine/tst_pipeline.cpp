@@ -1,6 +1,9 @@
 // MappingPipeline: publication period, edits handed back as M, resuming a saved session.
 #include <QtTest>
 
+#include <cmath>
+#include <functional>
+
 #include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
 #include "sim/scenario.h"
@@ -20,24 +23,26 @@ std::unique_ptr<MappingPipeline> labPipeline(SourceSpec::MapperKind kind) {
     return makePipeline(spec);
 }
 
-// The lab with its stamps printed to six digits, as some CARMEN logs have them: the clock
-// jumps by 10 s at a time and stands still in between.
-class CoarseClock final : public SensorSource {
+// The lab with its stamps rewritten by `clock`: e.g. printed to six digits, as some CARMEN logs
+// have them (the clock jumps by 10 s at a time and stands still in between), or on Unix time.
+class Restamped final : public SensorSource {
 public:
-    CoarseClock()
+    explicit Restamped(std::function<double(double)> clock)
         : m_sim(makeSimulatorSource(
               loadScenario(augmap::test::sourcePath("resources/scenarios/lab.json")),
-              std::nullopt)) {}
+              std::nullopt)),
+          m_clock(std::move(clock)) {}
     std::optional<SensorReading> next() override {
         std::optional<SensorReading> r = m_sim->next();
-        if (r) std::visit([](auto& v) { v.stamp = std::floor(v.stamp / 10.0) * 10.0; }, *r);
+        if (r) std::visit([this](auto& v) { v.stamp = m_clock(v.stamp); }, *r);
         return r;
     }
     double progress() const override { return m_sim->progress(); }
-    std::string description() const override { return "coarse clock"; }
+    std::string description() const override { return "restamped lab"; }
 
 private:
     std::unique_ptr<SensorSource> m_sim;
+    std::function<double(double)> m_clock;
 };
 }  // namespace
 
@@ -56,7 +61,9 @@ private slots:
     }
 
     void publishesWhileTheSensorClockStandsStill() {
-        MappingPipeline p(std::make_unique<CoarseClock>(), std::make_unique<LogOddsMapper>());
+        MappingPipeline p(
+            std::make_unique<Restamped>([](double t) { return std::floor(t / 10.0) * 10.0; }),
+            std::make_unique<LogOddsMapper>());
         std::vector<std::size_t> scans;
         while (!p.finished())
             if (auto u = p.step()) scans.push_back(u->scans_processed);
@@ -89,6 +96,18 @@ private slots:
         QCOMPARE(p->publish().pose.x, corrected.x);
         p->resetPose(corrected, -1000.0);
         QCOMPARE(p->publish().pose.x, corrected.x);
+    }
+
+    // Updates carry the stream's first stamp, so the time since the start can be shown whatever
+    // the log's own clock (CARMEN logs count Unix seconds).
+    void updatesCarryTheStreamsStart() {
+        const double epoch = 1.134e9;
+        MappingPipeline p(std::make_unique<Restamped>([epoch](double t) { return t + epoch; }),
+                          std::make_unique<LogOddsMapper>());
+        std::optional<MapUpdate> u;
+        while (!u || u->stamp < epoch + 5.0) u = p.step();
+        QCOMPARE(u->start_stamp, epoch);
+        QVERIFY(u->stamp - u->start_stamp >= 5.0 && u->stamp - u->start_stamp < 6.0);
     }
 
     void editsStayInForceAndEnterTheMapper() {
