@@ -23,14 +23,9 @@ std::optional<MapUpdate> MappingPipeline::step() {
     bool scanned = false;
     const double t = std::visit([](const auto& v) { return v.stamp; }, *r);
     if (!m_start_stamp) m_start_stamp = t;
-    if (m_resume) {
-        if (t < m_resume->stamp) {
-            m_stamp = t;  // before the saved session's end: already mapped
-            return std::nullopt;
-        }
-    }
+    m_stamp = t;
+    if (m_resume && t < m_resume->stamp) return std::nullopt;  // before the saved end: mapped
     if (auto* scan = std::get_if<LaserScan>(&*r)) {
-        m_stamp = scan->stamp;
         if (m_resume) {
             if (!m_prior_trajectory.empty()) m_mapper->resetPose(m_prior_trajectory.back().pose);
             m_mapper->addScan(*scan);
@@ -45,11 +40,8 @@ std::optional<MapUpdate> MappingPipeline::step() {
         ++m_scans;
         scanned = true;
     } else if (auto* imu = std::get_if<Imu>(&*r)) {
-        m_stamp = imu->stamp;
         m_mapper->addImu(*imu);
-    } else if (auto* odom = std::get_if<Odometry>(&*r)) {
-        m_stamp = odom->stamp;
-    }
+    }  // odometry readings only move the clock (scans carry the odometry pose)
     if (!scanned) return std::nullopt;
     const bool clock_stalled =
         m_stamp <= m_last_publish && m_scans - m_scans_at_publish >= m_cfg.stalled_clock_scans;
