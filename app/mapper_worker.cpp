@@ -17,7 +17,9 @@ MapperWorker::MapperWorker() : m_timer(this) {
     connect(&m_timer, &QTimer::timeout, this, &MapperWorker::tick);
 }
 
-MapperWorker::~MapperWorker() = default;
+MapperWorker::~MapperWorker() {
+    stop();
+}
 
 void MapperWorker::start(SourceSpecPtr spec) {
     stop();
@@ -33,6 +35,12 @@ void MapperWorker::start(SourceSpecPtr spec) {
     m_prev_merged_source.reset();
     m_edits_revision = 0;
     m_run_id = spec->run_id;
+    if (m_pipeline->source().isLive()) {
+        // Readings come in the robot's time: wake up when one arrives instead of polling. The
+        // source stops calling this once the callback is cleared (stop()), before it goes away.
+        m_pipeline->setReadyCallback(
+            [this] { QMetaObject::invokeMethod(this, &MapperWorker::wake, Qt::QueuedConnection); });
+    }
     emit runStarted(QString::fromStdString(m_pipeline->source().description()));
     restartClock();
     m_sensor_start = -1.0;
@@ -41,7 +49,12 @@ void MapperWorker::start(SourceSpecPtr spec) {
 
 void MapperWorker::stop() {
     m_timer.stop();
+    if (m_pipeline) m_pipeline->setReadyCallback({});
     m_pipeline.reset();
+}
+
+void MapperWorker::wake() {
+    if (m_pipeline && !m_paused && !m_pipeline->finished() && !m_timer.isActive()) m_timer.start();
 }
 
 void MapperWorker::restartClock() {
@@ -105,7 +118,8 @@ void MapperWorker::tick() {
     try {
         while (budget.elapsed() < kTickBudgetMs) {
             if (m_sensor_start < 0.0 && m_pipeline->scansProcessed() > 0) restartClock();
-            if (m_speed > 0.0 && m_sensor_start >= 0.0) {
+            const bool live = m_pipeline->source().isLive();  // the robot's clock, no speed
+            if (!live && m_speed > 0.0 && m_sensor_start >= 0.0) {
                 const double allowed =
                     m_sensor_start + static_cast<double>(m_clock.elapsed()) * 1e-3 * m_speed;
                 if (m_pipeline->stamp() > allowed) break;  // ahead of real time: wait
@@ -114,6 +128,10 @@ void MapperWorker::tick() {
             if (u) {
                 emitSnapshot(std::move(*u));
                 break;  // let queued edits in between publications
+            }
+            if (m_pipeline->waiting()) {
+                m_timer.stop();  // wake() restarts it when the robot sends a reading
+                return;
             }
             if (m_pipeline->finished()) {
                 m_timer.stop();

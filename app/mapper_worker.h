@@ -48,6 +48,8 @@ signals:
 
 private:
     void tick();
+    // A live source has a reading: resume ticking (queued from the source's thread).
+    void wake();
     void emitSnapshot(MapUpdate&& update);
     void restartClock();
     void acknowledgeEdits(quint64 revision);

@@ -1,4 +1,5 @@
 target_sources(augmap_engine PRIVATE
     merge_rule.h
     edit_layer.h edit_layer.cpp
-    merger.h merger.cpp)
+    merger.h merger.cpp
+    remote_edits.h remote_edits.cpp)

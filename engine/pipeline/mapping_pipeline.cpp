@@ -1,5 +1,7 @@
 #include "pipeline/mapping_pipeline.h"
 
+#include "merge/remote_edits.h"
+
 #include <algorithm>
 #include <iterator>
 #include <stdexcept>
@@ -15,11 +17,17 @@ MappingPipeline::MappingPipeline(std::unique_ptr<SensorSource> source,
 
 std::optional<MapUpdate> MappingPipeline::step() {
     if (m_finished) return std::nullopt;
+    takeRemoteEdits();
     std::optional<SensorReading> r = m_source->next();
+    m_waiting = false;
     if (!r) {
-        m_finished = true;
+        if (m_source->isLive() && !m_source->ended())
+            m_waiting = true;
+        else
+            m_finished = true;
         return std::nullopt;
     }
+    for (const std::shared_ptr<MapLink>& link : m_links) link->relayReading(*r);
     bool scanned = false;
     const double t = std::visit([](const auto& v) { return v.stamp; }, *r);
     if (!m_start_stamp) m_start_stamp = t;
@@ -47,6 +55,28 @@ std::optional<MapUpdate> MappingPipeline::step() {
         m_stamp <= m_last_publish && m_scans - m_scans_at_publish >= m_cfg.stalled_clock_scans;
     if (m_stamp - m_last_publish >= m_cfg.publish_period || clock_stalled) return publish();
     return std::nullopt;
+}
+
+void MappingPipeline::takeRemoteEdits() {
+    for (const std::shared_ptr<MapLink>& link : m_links)
+        for (OccupancyGrid& u : link->takeRemoteEdits()) m_pending_remote.push_back(std::move(u));
+    if (m_pending_remote.empty() || !m_g) return;  // placed once the map's lattice is known
+    const double res = m_merger.edits() ? m_merger.edits()->resolution() : m_g->info().resolution;
+    for (const OccupancyGrid& u : m_pending_remote) {
+        EditLayer remote;
+        try {
+            remote = editLayerFromRemoteGrid(u, res);
+        } catch (const EditError& e) {
+            m_link_warnings.push_back(std::string("remote edits refused: ") + e.what());
+            continue;
+        }
+        if (m_remote_edits.resolution() != res) m_remote_edits = EditLayer(res);
+        const std::vector<EditChange> changes = remote.diffFrom(m_remote_edits);
+        m_merger.applyChanges(changes, res);
+        m_remote_edits = std::move(remote);
+        m_edits_changed = true;
+    }
+    m_pending_remote.clear();
 }
 
 void MappingPipeline::resetPose(const Pose2D& p, std::optional<double> stamp) {
@@ -122,6 +152,7 @@ MapUpdate MappingPipeline::publish() {
     u.map_updates = ++m_publications;
     u.health = m_mapper->health();
     u.progress = m_source->progress();
+    for (const std::shared_ptr<MapLink>& link : m_links) link->publishMaps(u);
     return u;
 }
 

@@ -1,12 +1,15 @@
 #pragma once
 
+#include <chrono>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
 #include <vector>
 
 #include "merge/merger.h"
+#include "pipeline/map_link.h"
 #include "slam/mapper.h"
 #include "sources/sensor_source.h"
 
@@ -45,11 +48,25 @@ public:
                     PipelineConfig cfg = {});
 
     // Consumes one reading. Returns an update when a map publication fell due.
-    // Returns nullopt (and sets finished()) at the end of the stream.
+    // Returns nullopt (and sets finished()) at the end of the stream, or with waiting() set when
+    // a live source has nothing yet.
     std::optional<MapUpdate> step();
     // Publishes now, whatever the period (used at the end of a run and after a new U).
     MapUpdate publish();
     bool finished() const { return m_finished; }
+    // True when the last step() found no reading from a live source that has not ended.
+    bool waiting() const { return m_waiting; }
+    // Blocks until the source may have a reading (live sources), or `timeout` passed.
+    void waitForReading(std::chrono::milliseconds timeout) { m_source->waitForReading(timeout); }
+    // See SensorSource::setReadyCallback.
+    void setReadyCallback(std::function<void()> ready) {
+        m_source->setReadyCallback(std::move(ready));
+    }
+    // Adds a link that gets every publication and consumed reading, and whose remote edits are
+    // merged as they arrive (the newest remote U replaces the previous one; local edits stay).
+    void addLink(std::shared_ptr<MapLink> link) { m_links.push_back(std::move(link)); }
+    // Remote edit grids the pipeline could not place (e.g. too large once resampled), oldest first.
+    const std::vector<std::string>& linkWarnings() const { return m_link_warnings; }
     // Sensor time of the last reading consumed.
     double stamp() const { return m_stamp; }
 
@@ -80,12 +97,18 @@ public:
 
 private:
     void installPrior();
+    void takeRemoteEdits();
 
     std::unique_ptr<SensorSource> m_source;
     std::unique_ptr<Mapper> m_mapper;
     PipelineConfig m_cfg;
     Merger m_merger;
     bool m_finished = false;
+    bool m_waiting = false;
+    std::vector<std::shared_ptr<MapLink>> m_links;
+    EditLayer m_remote_edits;  // the last U received from remote UIs, in the merger's lattice
+    std::vector<OccupancyGrid> m_pending_remote;  // received before the first map
+    std::vector<std::string> m_link_warnings;
     double m_stamp = 0.0;
     std::optional<double> m_start_stamp;
     double m_last_publish = -1e300;

@@ -14,6 +14,7 @@ augmap_add_test(tst_session LABEL engine SOURCES tst_session.cpp LIBS augmap_eng
 augmap_add_test(tst_session_journal LABEL engine SOURCES tst_session_journal.cpp LIBS augmap_engine)
 augmap_add_test(tst_rbpf_mapper LABEL engine SOURCES tst_rbpf_mapper.cpp LIBS augmap_engine)
 augmap_add_test(tst_pipeline LABEL engine SOURCES tst_pipeline.cpp LIBS augmap_engine)
+augmap_add_test(tst_live_source LABEL engine SOURCES tst_live_source.cpp LIBS augmap_engine)
 augmap_add_test(tst_map_accuracy LABEL engine SOURCES tst_map_accuracy.cpp LIBS augmap_engine)
 augmap_add_test(tst_edit_tools LABEL engine SOURCES tst_edit_tools.cpp LIBS augmap_engine)
 augmap_add_test(tst_edit_script LABEL engine SOURCES tst_edit_script.cpp LIBS augmap_engine)
