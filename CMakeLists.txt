@@ -26,7 +26,23 @@ find_package(yaml-cpp REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
+# The native ROS 1 link (ros1/): on when Debian's ROS 1 packages are found.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+    pkg_check_modules(AUGMAP_ROS1 QUIET IMPORTED_TARGET
+        roscpp sensor_msgs nav_msgs geometry_msgs tf2_ros tf2_msgs)
+endif()
+option(AUGMAP_WITH_ROS1 "Build the native ROS 1 link (augmap-cli ros, File > Connect to ROS)"
+    ${AUGMAP_ROS1_FOUND})
+if(AUGMAP_WITH_ROS1 AND NOT AUGMAP_ROS1_FOUND)
+    message(FATAL_ERROR "AUGMAP_WITH_ROS1 is ON but pkg-config does not find roscpp sensor_msgs "
+        "nav_msgs geometry_msgs tf2_ros tf2_msgs (scripts/install-deps.sh installs them)")
+endif()
+
 add_subdirectory(engine)
+if(AUGMAP_WITH_ROS1)
+    add_subdirectory(ros1)
+endif()
 
 if(AUGMAP_BUILD_APP)
     find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Qml Quick QuickControls2)

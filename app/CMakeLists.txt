@@ -10,6 +10,11 @@ add_executable(augmap-cli
     cli/cli_run.h cli/cli_run.cpp)
 target_link_libraries(augmap-cli PRIVATE augmap_engine augmap_warnings)
 target_compile_definitions(augmap-cli PRIVATE AUGMAP_VERSION="${PROJECT_VERSION}")
+if(AUGMAP_WITH_ROS1)
+    target_sources(augmap-cli PRIVATE cli/cli_ros.h cli/cli_ros.cpp)
+    target_link_libraries(augmap-cli PRIVATE augmap_ros1)
+    target_compile_definitions(augmap-cli PRIVATE AUGMAP_WITH_ROS1)
+endif()
 
 install(TARGETS augmap-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -14,6 +14,11 @@ PACKAGES=(
   qml6-module-qt-labs-folderlistmodel
   dpkg-dev file valgrind
   librsvg2-bin appstream desktop-file-utils
+  # ROS 1 (Debian's Noetic-level 1.15): the native link (ros1/, augmap-cli ros) and its tests
+  ros-core libroscpp-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
+  libtf2-ros-dev libtf2-msgs-dev
+  python3-rospy python3-rosbag python3-rostopic python3-sensor-msgs python3-nav-msgs
+  python3-geometry-msgs python3-tf2-msgs python3-tf2-ros
 )
 
 missing=()

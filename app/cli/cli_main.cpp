@@ -7,6 +7,9 @@
 #include "cli_args.h"
 #include "cli_merge.h"
 #include "cli_run.h"
+#ifdef AUGMAP_WITH_ROS1
+#include "cli_ros.h"
+#endif
 #include "core/process_stats.h"
 
 namespace {
@@ -23,6 +26,11 @@ constexpr const char* kUsage =
     "      map with the edits in colour). --edits plays an edit script: operator actions at\n"
     "      sensor times (see engine/edit/edit_script.h); scenarios report accuracy against\n"
     "      their ground truth in metrics.json.\n"
+    "  augmap-cli ros [--out DIR] [--master URI] [--name NODE] [--wait S] [NAME:=VALUE]...\n"
+    "      A ROS 1 node (ROS_MASTER_URI) mapping a live robot: /scan, tf odom -> base_link (or\n"
+    "      /odom) in; /map (M, latched), /map_metadata, /map_to_unity (H), /map_robot (G), tf\n"
+    "      map -> odom out; edits in on /Edited_map. slam_gmapping's ~parameters and ROS\n"
+    "      remappings apply. Ctrl+C writes DIR as run does (only when built with ROS 1).\n"
     "  augmap-cli params      lists the mapper parameters and their defaults\n"
     "  augmap-cli --version\n"
     "exit codes: 0 success, 1 runtime failure, 2 bad input or usage\n";
@@ -44,6 +52,11 @@ int main(int argc, char** argv) {
         if (cmd == "merge") return augmap::cli::runMerge(argc, argv);
         if (cmd == "run") return augmap::cli::runRun(argc, argv);
         if (cmd == "params") return augmap::cli::runParams();
+#ifdef AUGMAP_WITH_ROS1
+        if (cmd == "ros") return augmap::cli::runRos(argc, argv);
+#else
+        if (cmd == "ros") throw augmap::cli::RunFailure("built without ROS 1 (AUGMAP_WITH_ROS1)");
+#endif
         throw augmap::cli::UsageError("unknown command '" + cmd + "'");
     } catch (const augmap::cli::UsageError& e) {
         std::fprintf(stderr, "augmap-cli: %s\n%s", e.what(), kUsage);

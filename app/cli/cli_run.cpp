@@ -89,13 +89,6 @@ std::string trajectoryText(const std::vector<TimedPose>& traj) {
     return out.str();
 }
 
-// M for navigation: G merged with the edits in force now (Table I).
-OccupancyGrid navigationMap(const OccupancyGrid& g, const Merger& merger) {
-    Merger nav;
-    nav.setEdits(merger.edits() ? *merger.edits() : EditLayer(g.info().resolution));
-    return nav.merge(g).m;
-}
-
 nlohmann::json accuracyJson(const MapAccuracy& a) {
     return {{"precision", a.precision},
             {"recall", a.recall},
@@ -125,6 +118,82 @@ bool editsInForce(const EditLayer& wanted, const EditLayer* held, const Occupanc
 }
 
 }  // namespace
+
+OccupancyGrid navigationMap(const OccupancyGrid& g, const Merger& merger) {
+    Merger nav;
+    nav.setEdits(merger.edits() ? *merger.edits() : EditLayer(g.info().resolution));
+    return nav.merge(g).m;
+}
+
+nlohmann::json runMetrics(const MappingPipeline& pipeline, const MapUpdate& final_update,
+                          const OccupancyGrid& m, std::uint64_t seed, int threads, double wall,
+                          double cpu, double first_stamp) {
+    const CellCounts cells = countCells(m);
+    nlohmann::json metrics = {
+        {"source", pipeline.source().description()},
+        {"mapper", pipeline.mapper().name()},
+        {"particles", final_update.health.particles},
+        {"seed", seed},
+        {"threads", threads},
+        {"wall_seconds", wall},
+        {"cpu_seconds", cpu},
+        {"peak_rss_mb", processPeakRssMiB()},
+        {"scans_read", pipeline.scansProcessed()},
+        {"scans_processed", final_update.health.map_updates},
+        {"map_publications", final_update.map_updates},
+        {"sensor_seconds",
+         pipeline.stamp() - (std::isnan(first_stamp) ? pipeline.stamp() : first_stamp)},
+        {"skipped_lines", pipeline.source().skippedLines()},
+        {"resamples", final_update.health.resamples},
+        {"neff", final_update.health.neff},
+        {"map",
+         {{"width", m.width()},
+          {"height", m.height()},
+          {"resolution", m.info().resolution},
+          {"origin", {m.info().origin_x, m.info().origin_y}}}},
+        {"cells",
+         {{"total", m.info().cellCount()},
+          {"occupied", cells.occupied},
+          {"free", cells.free},
+          {"unknown", cells.unknown}}},
+    };
+    const double sensor = metrics["sensor_seconds"].get<double>();
+    metrics["realtime_factor"] = wall > 0 ? sensor / wall : 0.0;
+    return metrics;
+}
+
+void writeRunFolder(const fs::path& out_dir, const OccupancyGrid& m, const MapUpdate& final_update,
+                    const EditLayer* edits, const std::vector<TimedPose>& trajectory,
+                    const nlohmann::json& metrics) {
+    std::error_code ec;
+    fs::create_directories(out_dir, ec);
+    if (ec)
+        throw RunFailure("cannot create output folder " + out_dir.string() + ": " + ec.message());
+    try {
+        saveMap(m, out_dir / "map.yaml");
+        const int ppc = m.width() <= 1000 && m.height() <= 1000 ? 2 : 1;
+        writeMapPicture(*final_update.robot, out_dir / "robot.png", nullptr, ppc);
+        writeMapPicture(m, out_dir / "edited.png", edits, ppc);
+        writeFileAtomic(out_dir / "trajectory.txt", trajectoryText(trajectory));
+        writeFileAtomic(out_dir / "metrics.json", metrics.dump(2) + "\n");
+    } catch (const IoError& e) {
+        throw RunFailure(e.what());
+    }
+}
+
+void printRunSummary(const MappingPipeline& pipeline, const MapUpdate& final_update,
+                     const nlohmann::json& metrics, const fs::path& out_dir) {
+    std::fprintf(
+        stderr,
+        "%zu scans (%d integrated) in %.2f s wall, %.2f s CPU (%.1fx real time), peak RSS %.0f "
+        "MiB\n"
+        "skipped %zu malformed lines\n"
+        "wrote %s/{map.yaml,map.pgm,trajectory.txt,metrics.json,robot.png,edited.png}\n",
+        pipeline.scansProcessed(), final_update.health.map_updates,
+        metrics["wall_seconds"].get<double>(), metrics["cpu_seconds"].get<double>(),
+        metrics["realtime_factor"].get<double>(), processPeakRssMiB(),
+        pipeline.source().skippedLines(), out_dir.string().c_str());
+}
 
 int runParams() {
     for (const GMappingParamInfo& p : listGMappingParams())
@@ -274,51 +343,15 @@ int runRun(int argc, char** argv) {
     const double cpu = processCpuSeconds() - cpu0;
 
     // The map handed to navigation: M by Table I (occupied iff g >= 60), with any edits in force.
-    Merger nav;
-    nav.setEdits(pipeline->merger().edits() ? *pipeline->merger().edits()
-                                            : EditLayer(final_update.robot->info().resolution));
-    const MergeResult merged = nav.merge(*final_update.robot);
-    const CellCounts cells = countCells(merged.m);
-
-    std::error_code ec;
-    fs::create_directories(out_dir, ec);
-    if (ec)
-        throw RunFailure("cannot create output folder " + out_dir.string() + ": " + ec.message());
+    const OccupancyGrid merged_m = navigationMap(*final_update.robot, pipeline->merger());
     const std::vector<TimedPose> traj = pipeline->mapper().trajectory();
-    nlohmann::json metrics = {
-        {"source", pipeline->source().description()},
-        {"mapper", pipeline->mapper().name()},
-        {"particles", final_update.health.particles},
-        {"seed", spec.seed},
-        {"threads", spec.threads},
-        {"wall_seconds", wall},
-        {"cpu_seconds", cpu},
-        {"peak_rss_mb", processPeakRssMiB()},
-        {"scans_read", pipeline->scansProcessed()},
-        {"scans_processed", final_update.health.map_updates},
-        {"map_publications", final_update.map_updates},
-        {"sensor_seconds",
-         pipeline->stamp() - (std::isnan(first_stamp) ? pipeline->stamp() : first_stamp)},
-        {"skipped_lines", pipeline->source().skippedLines()},
-        {"resamples", final_update.health.resamples},
-        {"neff", final_update.health.neff},
-        {"map",
-         {{"width", merged.m.width()},
-          {"height", merged.m.height()},
-          {"resolution", merged.m.info().resolution},
-          {"origin", {merged.m.info().origin_x, merged.m.info().origin_y}}}},
-        {"cells",
-         {{"total", merged.m.info().cellCount()},
-          {"occupied", cells.occupied},
-          {"free", cells.free},
-          {"unknown", cells.unknown}}},
-    };
+    nlohmann::json metrics = runMetrics(*pipeline, final_update, merged_m, spec.seed, spec.threads,
+                                        wall, cpu, first_stamp);
     const double sensor = metrics["sensor_seconds"].get<double>();
-    metrics["realtime_factor"] = wall > 0 ? sensor / wall : 0.0;
     if (sim) {
         nlohmann::json acc = nlohmann::json::object();
         acc["end"] =
-            accuracyJson(computeMapAccuracy(merged.m, sim->groundTruth(), *mapFrameInWorld(*sim)));
+            accuracyJson(computeMapAccuracy(merged_m, sim->groundTruth(), *mapFrameInWorld(*sim)));
         if (before_edits) acc["before_edits"] = accuracyJson(*before_edits);
         if (after_edits) acc["after_edits"] = accuracyJson(*after_edits);
         metrics["accuracy"] = std::move(acc);
@@ -355,25 +388,8 @@ int runRun(int argc, char** argv) {
                          player->script().file.c_str(), late, sensor);
     }
 
-    try {
-        saveMap(merged.m, out_dir / "map.yaml");
-        const int ppc = merged.m.width() <= 1000 && merged.m.height() <= 1000 ? 2 : 1;
-        writeMapPicture(*final_update.robot, out_dir / "robot.png", nullptr, ppc);
-        writeMapPicture(merged.m, out_dir / "edited.png", pipeline->merger().edits(), ppc);
-        writeFileAtomic(out_dir / "trajectory.txt", trajectoryText(traj));
-        writeFileAtomic(out_dir / "metrics.json", metrics.dump(2) + "\n");
-    } catch (const IoError& e) {
-        throw RunFailure(e.what());
-    }
-    std::fprintf(
-        stderr,
-        "%zu scans (%d integrated) in %.2f s wall, %.2f s CPU (%.1fx real time), peak RSS %.0f "
-        "MiB\n"
-        "skipped %zu malformed lines\n"
-        "wrote %s/{map.yaml,map.pgm,trajectory.txt,metrics.json,robot.png,edited.png}\n",
-        pipeline->scansProcessed(), final_update.health.map_updates, wall, cpu,
-        metrics["realtime_factor"].get<double>(), processPeakRssMiB(),
-        pipeline->source().skippedLines(), out_dir.string().c_str());
+    writeRunFolder(out_dir, merged_m, final_update, pipeline->merger().edits(), traj, metrics);
+    printRunSummary(*pipeline, final_update, metrics, out_dir);
     if (metrics.contains("accuracy")) {
         for (const char* k : {"before_edits", "after_edits", "end"}) {
             if (!metrics["accuracy"].contains(k)) continue;
