@@ -32,7 +32,7 @@ namespace {
 
 constexpr std::size_t kMaxEditCells = 64'000'000;
 constexpr auto kTfWait = std::chrono::milliseconds(1000);  // how long a scan waits for its tf
-constexpr std::size_t kMaxPendingScans = 50;
+constexpr std::size_t kMaxPendingScans = 400;
 
 double yawOf(const tf2::Quaternion& q) {
     double roll = 0, pitch = 0, yaw = 0;
@@ -86,7 +86,8 @@ public:
             m_imu_sub = m_nh.subscribe(opts.imu_topic, 200, &RosNode::onImu, this);
         if (m_settings.use_odom_topic)
             m_odom_sub = m_nh.subscribe(opts.odom_topic, 200, &RosNode::onOdom, this);
-        m_scan_sub = m_nh.subscribe(opts.scan_topic, 10, &RosNode::onScanArrived, this);
+        // A deep queue: a busy machine must not lose scans before they are counted.
+        m_scan_sub = m_nh.subscribe(opts.scan_topic, 200, &RosNode::onScanArrived, this);
         // Scans wait (up to kTfWait) for the odometry tf at their stamp, as slam_gmapping's
         // tf MessageFilter; retried on every scan and on this timer (same spinner thread).
         m_retry = m_nh.createWallTimer(ros::WallDuration(0.02),
@@ -170,14 +171,14 @@ private:
         drainScans();
     }
 
-    // Maps every waiting scan whose odometry is known now; drops those that waited too long.
+    // Maps the waiting scans in arrival order while their odometry is known; one that waited
+    // too long is dropped. In order: a later scan never overtakes one still waiting for its tf.
     void drainScans() {
         const auto now = std::chrono::steady_clock::now();
-        for (auto it = m_pending_scans.begin(); it != m_pending_scans.end();) {
-            if (onScan(it->msg, now - it->since > kTfWait))
-                it = m_pending_scans.erase(it);
-            else
-                ++it;
+        while (!m_pending_scans.empty()) {
+            const PendingScan& p = m_pending_scans.front();
+            if (!onScan(p.msg, now - p.since > kTfWait)) return;
+            m_pending_scans.pop_front();
         }
     }
 
@@ -233,9 +234,11 @@ private:
             drop("no laser pose (tf " + m_settings.base_frame + " -> " + laser_frame + ")");
             return true;
         }
-        if (t <= m_last_mapped_stamp) {
+        if (t < m_last_mapped_stamp) {  // equal stamps (coarse clocks) are mapped in order
             if (!m_time_went_back) {
                 std::ostringstream w;
+                w.setf(std::ios::fixed);
+                w.precision(3);
                 w << "time went backwards (a scan at " << t << " s after one mapped at "
                   << m_last_mapped_stamp
                   << " s; a bag played in a loop?): odometry buffer reset; scans up to that "

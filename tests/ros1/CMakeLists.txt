@@ -21,7 +21,7 @@ add_test(NAME tst_ros1_link
 add_test(NAME tst_ros1_link_real_log
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros1_link_test.py ${ROS1_TEST_ARGS}
             --state ${ROS1_TEST_STATE}/real-log
-            --log ${AUGMAP_SHARED_DATA}/intel/intel-mrpt-raw.carmen.log.gz)
+            --log ${AUGMAP_SHARED_DATA}/intel/intel-mrpt-raw.carmen.log.gz --log-seconds 30)
 set_tests_properties(tst_ros1_link tst_ros1_link_real_log PROPERTIES LABELS ros TIMEOUT 180
     SKIP_RETURN_CODE 77)
 add_dependencies(ros1_test_helper augmap-cli)

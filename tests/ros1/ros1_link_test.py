@@ -396,7 +396,14 @@ def run(a, uri, env, procs):
     check(wait_for(lambda: maps.count >= count_after_bad + 3, 30),
           'the node keeps publishing after the bad input')
     check(wait_for(lambda: play.poll() is not None, 120), 'rosbag play finished')
-    time.sleep(1.0)
+
+    def newest_map_stamp():
+        with maps.lock:
+            return max(maps.by_topic['/map'], default=0) * 1e-9
+    # The node may lag behind the bag on a loaded machine: wait until it mapped the last scans.
+    check(wait_for(lambda: newest_map_stamp() >= last_stamp - 1.0, 90),
+          'the node caught up with the bag (last /map at %.1f s, bag ends at %.1f s)' %
+          (newest_map_stamp(), last_stamp))
 
     # A late subscriber gets the latched /map.
     late = []
