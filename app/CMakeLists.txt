@@ -35,12 +35,17 @@ qt_add_qml_module(augmap_core
         session_controller.h session_controller.cpp
         tile_image.h tile_image.cpp
         tile_grid_item.h tile_grid_item.cpp
+        ros_link_status.h ros_link_status.cpp
 )
 target_compile_features(augmap_core PUBLIC cxx_std_20)
 target_include_directories(augmap_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(augmap_core
     PUBLIC augmap_engine Qt6::Core Qt6::Gui Qt6::Qml Qt6::Quick
     PRIVATE augmap_warnings)
+if(AUGMAP_WITH_ROS1)  # the ROS 1 source kind and the connection panel's status
+    target_link_libraries(augmap_core PUBLIC augmap_ros1)
+    target_compile_definitions(augmap_core PUBLIC AUGMAP_WITH_ROS1)
+endif()
 
 # The GUI. Links both static QML modules and their plugins.
 qt_add_executable(augmap main.cpp)

@@ -11,6 +11,9 @@
 #include "io/map_yaml.h"
 #include "io/session.h"
 #include "mapper_worker.h"
+#ifdef AUGMAP_WITH_ROS1
+#include "ros1_link.h"
+#endif
 #include "sim/scenario.h"
 
 namespace augmap {
@@ -47,6 +50,9 @@ SessionController::SessionController(QObject* parent)
     qRegisterMetaType<EditChangesPtr>();
     qRegisterMetaType<SourceSpecPtr>();
     qRegisterMetaType<Pose2D>();
+#ifdef AUGMAP_WITH_ROS1
+    registerRos1Source();  // SourceSpec::Kind::Ros1 (connectRos, a restored crash journal)
+#endif
 
     m_spec.scenario_dirs =
         defaultScenarioDirs(QCoreApplication::applicationDirPath().toStdString());
@@ -234,6 +240,16 @@ void SessionController::openLog(const QString& pathOrUrl) {
     SourceSpec s = m_spec;
     s.kind = SourceSpec::Kind::CarmenLog;
     s.location = path.toStdString();
+    start(std::move(s));
+}
+
+void SessionController::connectRos(const QString& masterUri, const QVariantMap& topics) {
+    SourceSpec s = m_spec;
+    s.kind = SourceSpec::Kind::Ros1;
+    s.location = masterUri.trimmed().toStdString();
+    s.link_options.clear();
+    for (auto it = topics.begin(); it != topics.end(); ++it)
+        s.link_options[it.key().toStdString()] = it.value().toString().trimmed().toStdString();
     start(std::move(s));
 }
 

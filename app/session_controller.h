@@ -6,6 +6,7 @@
 #include <QThread>
 #include <QTimer>
 #include <QUrl>
+#include <QVariantMap>
 
 #include <filesystem>
 #include <functional>
@@ -135,6 +136,9 @@ public:
     Q_INVOKABLE QString scenarioDescription(const QString& name) const;
     // Opens and replays a CARMEN log (path or file:// URL).
     Q_INVOKABLE void openLog(const QString& pathOrUrl);
+    // Maps a live robot through ROS 1: `masterUri` (empty: $ROS_MASTER_URI), `topics` by
+    // name ("scan_topic", "odom_topic", "map_topic", "edits_topic", "node_name").
+    Q_INVOKABLE void connectRos(const QString& masterUri, const QVariantMap& topics);
     Q_INVOKABLE void play() { setPaused(false); }
     Q_INVOKABLE void pause() { setPaused(true); }
     Q_INVOKABLE void stop();

@@ -12,5 +12,7 @@ qt_add_qml_module(augmap_ui
         MapStatusBar.qml
         HealthPanel.qml
         ToolButtonText.qml
+        ConnectRosDialog.qml
+        ConnectionPanel.qml
 )
 target_link_libraries(augmap_ui PRIVATE augmap_core Qt6::Quick)

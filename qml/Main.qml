@@ -48,6 +48,7 @@ ApplicationWindow {
             title: qsTr("&File")
             Action { text: qsTr("&Open log…"); shortcut: StandardKey.Open; onTriggered: openDialog.open() }
             Action { text: qsTr("Open &session…"); shortcut: "Ctrl+Shift+O"; onTriggered: openSessionDialog.open() }
+            Action { text: qsTr("Connect to &ROS…"); onTriggered: connectRosDialog.open() }
             Action {
                 text: qsTr("&Save session");
                 shortcut: StandardKey.Save
@@ -178,11 +179,15 @@ ApplicationWindow {
     }
 
     HealthPanel {
+        id: healthPanel
         session: sessionController
         anchors.right: parent.right
         anchors.top: parent.top
         anchors.margins: 8
     }
+    RosLinkStatus { id: rosLink }
+    ConnectionPanel { link: rosLink; anchors.right: parent.right; anchors.top: healthPanel.bottom; anchors.margins: 8 }
+    ConnectRosDialog { id: connectRosDialog; session: sessionController; link: rosLink }
 
     Rectangle {
         // Legend of the cell colours.

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "pipeline/source_spec.h"
 #include "slam/rbpf_mapper.h"
 
 namespace augmap {
@@ -22,6 +23,9 @@ ros1::PlainGrid plain(const std::shared_ptr<const OccupancyGrid>& g) {
 ros1::PlainPose plain(const Pose2D& p) {
     return {p.x, p.y, p.theta};
 }
+
+std::mutex g_current_mutex;
+std::weak_ptr<LiveSource> g_current;  // the factory's last source, for ros1LinkStatus()
 
 }  // namespace
 
@@ -123,6 +127,42 @@ std::unique_ptr<MappingPipeline> makeRos1Pipeline(const Ros1Session& session) {
         readerOf(session.source), makeRbpfMapper(session.params, opts), session.pipeline);
     pipeline->addLink(session.link);
     return pipeline;
+}
+
+}  // namespace augmap
+
+namespace augmap {
+
+void registerRos1Source() {
+    registerPipelineFactory(SourceSpec::Kind::Ros1, [](const SourceSpec& spec) {
+        ros1::NodeOptions opts;
+        opts.master_uri = spec.location;
+        const auto option = [&](const char* name, std::string& into) {
+            auto it = spec.link_options.find(name);
+            if (it != spec.link_options.end() && !it->second.empty()) into = it->second;
+        };
+        option("node_name", opts.node_name);
+        option("scan_topic", opts.scan_topic);
+        option("odom_topic", opts.odom_topic);
+        option("imu_topic", opts.imu_topic);
+        option("map_topic", opts.map_topic);
+        option("edits_topic", opts.edits_topic);
+        Ros1Session session = startRos1Session(opts, 10.0);
+        {
+            std::lock_guard lock(g_current_mutex);
+            g_current = session.source;
+        }
+        return makeRos1Pipeline(session);
+    });
+}
+
+std::optional<LinkStatus> ros1LinkStatus() {
+    std::shared_ptr<LiveSource> live;
+    {
+        std::lock_guard lock(g_current_mutex);
+        live = g_current.lock();
+    }
+    return live ? live->linkStatus() : std::nullopt;
 }
 
 }  // namespace augmap

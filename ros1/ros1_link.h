@@ -56,4 +56,12 @@ Ros1Session startRos1Session(const ros1::NodeOptions& opts, double wait_seconds 
 // added.
 std::unique_ptr<MappingPipeline> makeRos1Pipeline(const Ros1Session& session);
 
+// Registers the SourceSpec::Kind::Ros1 factory with makePipeline: location = master URI (empty:
+// ROS_MASTER_URI); link_options "scan_topic", "odom_topic", "imu_topic", "map_topic",
+// "edits_topic", "node_name". One ROS node per process (roscpp cannot join twice).
+void registerRos1Source();
+
+// The status of the link the factory started last, while its pipeline lives; nullopt otherwise.
+std::optional<LinkStatus> ros1LinkStatus();
+
 }  // namespace augmap

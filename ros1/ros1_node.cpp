@@ -11,6 +11,7 @@
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/LinearMath/Transform.h>
+#include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
@@ -82,6 +83,8 @@ public:
         m_unity_pub = m_nh.advertise<nav_msgs::OccupancyGrid>("map_to_unity", 1, true);
         m_robot_pub = m_nh.advertise<nav_msgs::OccupancyGrid>("map_robot", 1, true);
         m_edit_sub = m_nh.subscribe(opts.edits_topic, 2, &RosNode::onEdit, this);
+        // tf for the link status only (rates, age of the odometry); the listener has its own.
+        m_tf_sub = m_nh.subscribe("/tf", 100, &RosNode::onTf, this);
         if (m_settings.use_imu)
             m_imu_sub = m_nh.subscribe(opts.imu_topic, 200, &RosNode::onImu, this);
         if (m_settings.use_odom_topic)
@@ -311,6 +314,20 @@ private:
             m_odom_history.pop_front();
     }
 
+    void onTf(const tf2_msgs::TFMessage::ConstPtr& msg) {
+        bool others = false;  // not only this node's own map -> odom
+        for (const auto& t : msg->transforms) {
+            if (t.header.frame_id == m_settings.map_frame &&
+                t.child_frame_id == m_settings.odom_frame)
+                continue;
+            others = true;
+            if (t.child_frame_id == m_settings.base_frame &&
+                t.header.frame_id == m_settings.odom_frame && m_sink.odometry)
+                m_sink.odometry();
+        }
+        if (others && m_sink.message) m_sink.message("tf");
+    }
+
     void onImu(const sensor_msgs::Imu::ConstPtr& msg) {
         if (m_sink.message) m_sink.message("imu");
         if (m_sink.imu && std::isfinite(msg->angular_velocity.z))
@@ -462,7 +479,7 @@ private:
     std::unique_ptr<tf2_ros::TransformListener> m_listener;
     std::unique_ptr<tf2_ros::TransformBroadcaster> m_broadcaster;
     ros::Publisher m_map_pub, m_meta_pub, m_unity_pub, m_robot_pub;
-    ros::Subscriber m_edit_sub, m_imu_sub, m_odom_sub, m_scan_sub;
+    ros::Subscriber m_edit_sub, m_imu_sub, m_odom_sub, m_scan_sub, m_tf_sub;
     ros::WallTimer m_retry;
     std::unique_ptr<ros::AsyncSpinner> m_spinner;
 

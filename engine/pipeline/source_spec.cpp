@@ -1,4 +1,6 @@
 #include <filesystem>
+#include <mutex>
+#include <stdexcept>
 
 #include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
@@ -9,6 +11,32 @@
 #include "sources/simulator_source.h"
 
 namespace augmap {
+namespace {
+
+std::mutex g_factories_mutex;
+std::map<SourceSpec::Kind, PipelineFactory>& factories() {
+    static std::map<SourceSpec::Kind, PipelineFactory> f;
+    return f;
+}
+
+const char* kindName(SourceSpec::Kind k) {
+    switch (k) {
+        case SourceSpec::Kind::Scenario:
+            return "scenario";
+        case SourceSpec::Kind::CarmenLog:
+            return "carmen_log";
+        case SourceSpec::Kind::Ros1:
+            return "ros1";
+    }
+    return "scenario";
+}
+
+}  // namespace
+
+void registerPipelineFactory(SourceSpec::Kind kind, PipelineFactory factory) {
+    std::lock_guard lock(g_factories_mutex);
+    factories()[kind] = std::move(factory);
+}
 
 std::vector<std::string> defaultScenarioDirs(const std::string& executable_dir) {
     namespace fs = std::filesystem;
@@ -25,13 +53,16 @@ std::vector<std::string> defaultScenarioDirs(const std::string& executable_dir) 
 }
 
 nlohmann::json sourceSpecToJson(const SourceSpec& spec) {
-    return {{"kind", spec.kind == SourceSpec::Kind::Scenario ? "scenario" : "carmen_log"},
-            {"location", spec.location},
-            {"seed", spec.seed},
-            {"mapper", spec.mapper == SourceSpec::MapperKind::ParticleFilter ? "rbpf" : "odometry"},
-            {"particles", spec.particles},
-            {"threads", spec.threads},
-            {"params", spec.mapper_params}};
+    nlohmann::json j = {
+        {"kind", kindName(spec.kind)},
+        {"location", spec.location},
+        {"seed", spec.seed},
+        {"mapper", spec.mapper == SourceSpec::MapperKind::ParticleFilter ? "rbpf" : "odometry"},
+        {"particles", spec.particles},
+        {"threads", spec.threads},
+        {"params", spec.mapper_params}};
+    if (!spec.link_options.empty()) j["link"] = spec.link_options;
+    return j;
 }
 
 void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec) {
@@ -42,15 +73,17 @@ void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec) {
     };
     try {
         const std::string kind = field("kind").get<std::string>();
-        if (kind != "scenario" && kind != "carmen_log")
-            throw std::invalid_argument("source.kind must be scenario or carmen_log");
+        if (kind != "scenario" && kind != "carmen_log" && kind != "ros1")
+            throw std::invalid_argument("source.kind must be scenario, carmen_log or ros1");
         const std::string mapper = field("mapper").get<std::string>();
         if (mapper != "rbpf" && mapper != "odometry")
             throw std::invalid_argument("source.mapper must be rbpf or odometry");
         const int particles = field("particles").get<int>();
         if (particles < 1 || particles > 10000)
             throw std::invalid_argument("source.particles out of range");
-        spec.kind = kind == "scenario" ? SourceSpec::Kind::Scenario : SourceSpec::Kind::CarmenLog;
+        spec.kind = kind == "scenario"     ? SourceSpec::Kind::Scenario
+                    : kind == "carmen_log" ? SourceSpec::Kind::CarmenLog
+                                           : SourceSpec::Kind::Ros1;
         spec.location = field("location").get<std::string>();
         spec.seed = field("seed").get<std::uint64_t>();
         spec.mapper = mapper == "rbpf" ? SourceSpec::MapperKind::ParticleFilter
@@ -58,12 +91,24 @@ void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec) {
         spec.particles = particles;
         spec.threads = j.value("threads", 0);
         spec.mapper_params = j.value("params", std::map<std::string, double>{});
+        spec.link_options = j.value("link", std::map<std::string, std::string>{});
     } catch (const nlohmann::json::exception& e) {
         throw std::invalid_argument(std::string("source: ") + e.what());
     }
 }
 
 std::unique_ptr<MappingPipeline> makePipeline(const SourceSpec& spec) {
+    if (spec.kind == SourceSpec::Kind::Ros1) {
+        PipelineFactory f;
+        {
+            std::lock_guard lock(g_factories_mutex);
+            auto it = factories().find(spec.kind);
+            if (it != factories().end()) f = it->second;
+        }
+        if (!f)
+            throw std::runtime_error("augmap was built without the ROS 1 link (AUGMAP_WITH_ROS1)");
+        return f(spec);
+    }
     std::unique_ptr<SensorSource> source;
     if (spec.kind == SourceSpec::Kind::Scenario) {
         const Scenario scenario = loadScenario(findScenario(spec.location, spec.scenario_dirs));

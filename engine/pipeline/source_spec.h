@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -22,19 +23,23 @@ struct ResumeState {
 
 class MappingPipeline;
 
-// What the worker should map: a simulated scenario or a recorded log, and with which mapper.
+// What the worker should map: a simulated scenario, a recorded log or a live robot link, and
+// with which mapper.
 struct SourceSpec {
-    enum class Kind { Scenario, CarmenLog };
+    // Ros1: a live robot through the native ROS 1 link (location = master URI, empty for
+    // ROS_MASTER_URI; link_options = topic names); built by the factory the link registers.
+    enum class Kind { Scenario, CarmenLog, Ros1 };
     enum class MapperKind { ParticleFilter, Odometry };
     Kind kind = Kind::Scenario;
     std::string location = "lab";  // scenario name / path, or log path
     std::uint64_t seed = 1;
     MapperKind mapper = MapperKind::ParticleFilter;
     int particles = 30;
-    int threads = 0;                              // 0: all cores
-    std::map<std::string, double> mapper_params;  // GMapping parameter overrides by name
-    std::vector<std::string> scenario_dirs;       // where scenarios are looked up
-    std::shared_ptr<const ResumeState> resume;    // null: start from scratch
+    int threads = 0;                                  // 0: all cores
+    std::map<std::string, double> mapper_params;      // GMapping parameter overrides by name
+    std::vector<std::string> scenario_dirs;           // where scenarios are looked up
+    std::map<std::string, std::string> link_options;  // live links: "scan_topic" -> "/scan"...
+    std::shared_ptr<const ResumeState> resume;        // null: start from scratch
     std::uint64_t run_id = 0;  // echoed in every snapshot, so stale ones can be told apart
 };
 
@@ -49,6 +54,11 @@ nlohmann::json sourceSpecToJson(const SourceSpec& spec);
 // Reads sourceSpecToJson() output into `spec` (other fields kept). Throws std::invalid_argument
 // naming the bad field.
 void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec);
+
+// Builds the pipelines of a live kind (a robot link library registers one at start-up, so the
+// engine stays free of middleware). Replaces any factory registered before for `kind`.
+using PipelineFactory = std::function<std::unique_ptr<MappingPipeline>(const SourceSpec&)>;
+void registerPipelineFactory(SourceSpec::Kind kind, PipelineFactory factory);
 
 // Builds the pipeline the spec describes. Throws std::exception with a message that names the
 // file (missing scenario, unreadable log, bad parameter).

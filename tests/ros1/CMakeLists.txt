@@ -25,3 +25,13 @@ add_test(NAME tst_ros1_link_real_log
 set_tests_properties(tst_ros1_link tst_ros1_link_real_log PROPERTIES LABELS ros TIMEOUT 180
     SKIP_RETURN_CODE 77)
 add_dependencies(ros1_test_helper augmap-cli)
+
+if(AUGMAP_BUILD_APP)
+    augmap_add_test(tst_ros1_app LABEL ros SOURCES tst_ros1_app.cpp LIBS augmap_core TIMEOUT 180)
+    target_compile_definitions(tst_ros1_app PRIVATE
+        AUGMAP_ROS1_HELPER="$<TARGET_FILE:ros1_test_helper>"
+        AUGMAP_ROS1_MAKE_BAG="${CMAKE_CURRENT_SOURCE_DIR}/make_bag.py"
+        AUGMAP_ROS1_MAP_CHECK="${CMAKE_CURRENT_SOURCE_DIR}/map_cell_check.py"
+        AUGMAP_ROS1_APP_STATE="${CMAKE_BINARY_DIR}/test-state/ros1/app")
+    add_dependencies(tst_ros1_app ros1_test_helper)
+endif()
