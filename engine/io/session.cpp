@@ -152,6 +152,8 @@ void checkSession(const Session& s) {
     if (!s.robot_map.empty() &&
         std::abs(s.edits.resolution() - s.robot_map.info().resolution) > 1e-12)
         throw std::invalid_argument("session: edit layer resolution differs from the map's");
+    if (std::abs(s.keepout.resolution() - s.edits.resolution()) > 1e-12 && !s.keepout.empty())
+        throw std::invalid_argument("session: keepout resolution differs from the edit layer's");
     for (const TimedPose& p : s.trajectory)
         if (!std::isfinite(p.stamp) || !std::isfinite(p.pose.x) || !std::isfinite(p.pose.y) ||
             !std::isfinite(p.pose.theta))
@@ -166,6 +168,9 @@ std::string sessionToJson(const Session& s) {
     cells.reserve(s.edits.size());
     for (const auto& [w, v] : s.edits.cells()) cells.push_back({w.x, w.y, v});
     std::sort(cells.begin(), cells.end());
+    std::vector<std::array<std::int64_t, 2>> keepout;
+    for (const auto& [w, v] : s.keepout.cells()) keepout.push_back({w.x, w.y});
+    std::sort(keepout.begin(), keepout.end());
     json traj = json::array();
     for (const TimedPose& p : s.trajectory)
         traj.push_back({p.stamp, p.pose.x, p.pose.y, p.pose.theta});
@@ -174,6 +179,7 @@ std::string sessionToJson(const Session& s) {
                       {"robot_map", gridJson(s.robot_map)},
                       {"edits", {{"resolution", s.edits.resolution()}, {"cells", cells}}},
                       {"trajectory", std::move(traj)},
+                      {"keepout", {{"cells", keepout}}},
                       {"settings", s.settings}};
     return doc.dump() + "\n";
 }
@@ -214,6 +220,20 @@ Session sessionFromJson(std::string_view text, const fs::path& source) {
         if (v != kEditOccupied && v != kEditFree) jf::fail(at[2], "must be 100 or -100");
         if (s.edits.get(wc) != kEditNone) jf::fail(at, "repeats an earlier cell");
         s.edits.set(wc, static_cast<int>(v));
+    }
+
+    s.keepout = EditLayer(res);
+    if (const auto k = doc.find("keepout"); k != doc.end()) {
+        const jf::Where kw = root / "keepout" / "cells";
+        const json& zone =
+            jf::array(jf::member(jf::object(*k, root / "keepout"), root / "keepout", "cells"), kw);
+        for (std::size_t i = 0; i < zone.size(); ++i) {
+            const json& c = jf::array(zone[i], kw[i]);
+            if (c.size() != 2) jf::fail(kw[i], "must be [x, y]");
+            s.keepout.set(
+                {jf::integer(c[0], kw[i][0], kMin, kMax), jf::integer(c[1], kw[i][1], kMin, kMax)},
+                kEditOccupied);
+        }
     }
 
     const jf::Where tw = root / "trajectory";

@@ -21,6 +21,7 @@ inline constexpr int kSessionFormatVersion = 1;
 struct Session {
     OccupancyGrid robot_map;  // G, values -1..100
     EditLayer edits{0.05};    // U; its resolution must match robot_map's (unless the map is empty)
+    EditLayer keepout{0.05};  // keepout zone for nav2 (cells 100); same resolution as edits
     std::vector<TimedPose> trajectory;
     nlohmann::json settings = nlohmann::json::object();
 };
@@ -28,7 +29,8 @@ struct Session {
 // The session as one JSON document: {"format": "augmap-session", "version": 1, "robot_map":
 // {resolution, origin_x, origin_y, width, height, encoding "zlib+base64", crc32, data},
 // "edits": {resolution, cells [[x, y, value], ...] sorted}, "trajectory": [[t, x, y, theta],
-// ...], "settings": {...}}. Throws std::invalid_argument if the session breaks the rules
+// ...], "keepout": {cells [[x, y], ...] sorted} (optional; absent in older files), "settings":
+// {...}}. Throws std::invalid_argument if the session breaks the rules
 // loadSession() checks.
 std::string sessionToJson(const Session& session);
 

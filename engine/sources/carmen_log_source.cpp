@@ -152,6 +152,7 @@ void CarmenLogSource::parseLine(const std::string& line) {
             s.range_max = static_cast<float>(m_opts.max_range);
             s.laser_offset = m_opts.laser_offset;
             m_queue.push_back({std::move(s), false});
+            ++m_laser_lines;
             return;
         }
         const bool robot = tag == "ROBOTLASER1";
@@ -198,6 +199,7 @@ void CarmenLogSource::parseLine(const std::string& line) {
         }
         s.stamp = f.number(p, "timestamp");
         m_queue.push_back({std::move(s), needs_pose});
+        ++m_laser_lines;
         resolvePending(false);
     } catch (const ParseError& e) {
         warn(e.message);
@@ -243,6 +245,13 @@ void CarmenLogSource::resolvePending(bool at_end) {
         while (m_odom_history.size() > 1) m_odom_history.pop_front();
 }
 
+void CarmenLogSource::throwNoLaser(const std::string& where) const {
+    throw std::runtime_error(m_path +
+                             ": not a CARMEN log: no laser lines (FLASER, ROBOTLASER1, "
+                             "RAWLASER1-4) " +
+                             where);
+}
+
 std::optional<SensorReading> CarmenLogSource::next() {
     std::string line;
     for (;;) {
@@ -258,9 +267,12 @@ std::optional<SensorReading> CarmenLogSource::next() {
         }
         if (!readLine(line)) {
             m_eof = true;
+            if (m_laser_lines == 0) throwNoLaser("in the whole file");
             continue;
         }
         parseLine(line);
+        if (m_laser_lines == 0 && m_line_no >= kCarmenProbeLines)
+            throwNoLaser("in the first " + std::to_string(kCarmenProbeLines) + " lines");
     }
 }
 

@@ -29,6 +29,10 @@ struct CarmenOptions {
 // A CARMEN log (plain or gzip) as a SensorSource: FLASER, ROBOTLASER1 and RAWLASER1..4 become
 // LaserScans (odom filled; RAWLASER poses interpolated from ODOM lines at the scan stamp), ODOM
 // lines Odometry readings. Malformed lines are skipped with a "file:line: message" warning.
+// next() throws std::runtime_error naming the file when it holds no laser line (in its first
+// kCarmenProbeLines lines, or at all): it is not a CARMEN log.
+inline constexpr std::size_t kCarmenProbeLines = 5000;
+
 class CarmenLogSource final : public SensorSource {
 public:
     // Opens `path`; throws std::runtime_error naming the file when it cannot be opened.
@@ -54,6 +58,7 @@ private:
     bool readLine(std::string& line);
     void parseLine(const std::string& line);
     void warn(const std::string& what);
+    [[noreturn]] void throwNoLaser(const std::string& where) const;
     void resolvePending(bool at_end);
     Pose2D odomAt(double stamp, bool at_end, bool* ok) const;
 
@@ -64,6 +69,7 @@ private:
     std::size_t m_line_no = 0;
     std::size_t m_skipped = 0;
     bool m_eof = false;
+    std::size_t m_laser_lines = 0;  // laser lines parsed (a file with none is not a log)
     std::vector<std::string> m_warnings;
     std::deque<Pending> m_queue;
     std::deque<Odometry> m_odom_history;  // recent ODOM readings for interpolation
