@@ -1,7 +1,6 @@
 cmake_minimum_required(VERSION 3.22)
 project(augmap VERSION 0.1.0
         DESCRIPTION "Real-time human-in-the-loop augmented 2D mapping"
-        HOMEPAGE_URL "https://example.invalid/augmap"
         LANGUAGES CXX)
 
 option(AUGMAP_BUILD_APP "Build the Qt application (augmap, Augmap.Core, Augmap.Ui)" ON)
@@ -29,7 +28,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(engine)
 
 if(AUGMAP_BUILD_APP)
-    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Qml Quick QuickControls2)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Qml Quick QuickControls2 Widgets)
     qt_standard_project_setup()
 endif()
 add_subdirectory(app)  # augmap-cli always; the Qt parts only with AUGMAP_BUILD_APP

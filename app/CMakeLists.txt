@@ -25,7 +25,14 @@ qt_add_qml_module(augmap_core
     OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/qml/Augmap/Core
     SOURCES
         map_snapshot.h
+        local_path.h
+        snapshot_builder.h snapshot_builder.cpp
         mapper_worker.h mapper_worker.cpp
+        run_control.h run_control.cpp
+        run_status.h run_status.cpp
+        crash_journal.h crash_journal.cpp
+        map_export.h map_export.cpp
+        session_files.h session_files.cpp
         edit_layer_model.h edit_layer_model.cpp
         session_controller.h session_controller.cpp
         tile_image.h tile_image.cpp
@@ -41,7 +48,7 @@ target_link_libraries(augmap_core
 qt_add_executable(augmap main.cpp)
 target_link_libraries(augmap PRIVATE
     augmap_core augmap_coreplugin augmap_ui augmap_uiplugin
-    Qt6::QuickControls2 augmap_warnings)
+    Qt6::QuickControls2 Qt6::Widgets augmap_warnings)
 target_compile_definitions(augmap PRIVATE AUGMAP_VERSION="${PROJECT_VERSION}")
 
 install(TARGETS augmap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -9,7 +9,7 @@ void EditLayerModel::reset(double resolution) {
     for (const auto& [w, v] : m_layer.cells()) cells.push_back(w);
     m_layer = EditLayer(resolution);
     m_sent = EditLayer(resolution);
-    m_touched.clear();
+    m_unsent.clear();
     m_undo.clear();
     m_redo.clear();
     m_stroke.clear();
@@ -26,8 +26,7 @@ void EditLayerModel::beginStroke() {
 bool EditLayerModel::setCell(const WorldCell& w, int value) {
     const std::int8_t before = m_layer.get(w);
     if (before == value) return false;
-    m_layer.set(w, value);  // throws EditError on a bad value, before anything changed
-    m_touched.insert(w);
+    store(w, value);  // throws EditError on a bad value, before anything changed
     const CellChange c{w, before, static_cast<std::int8_t>(value)};
     if (m_in_stroke) {
         m_stroke.push_back(c);
@@ -60,8 +59,7 @@ int EditLayerModel::applyChanges(const std::vector<EditChange>& changes) {
     for (const auto& c : changes) {
         const std::int8_t before = m_layer.get(c.cell);
         if (before == c.value) continue;
-        m_layer.set(c.cell, c.value);
-        m_touched.insert(c.cell);
+        store(c.cell, c.value);
         s.push_back({c.cell, before, c.value});
         cells.push_back(c.cell);
     }
@@ -78,14 +76,12 @@ void EditLayerModel::replay(const Stroke& s, bool forward) {
     cells.reserve(s.size());
     if (forward) {
         for (const auto& c : s) {
-            m_layer.set(c.cell, c.after);
-            m_touched.insert(c.cell);
+            store(c.cell, c.after);
             cells.push_back(c.cell);
         }
     } else {
         for (auto it = s.rbegin(); it != s.rend(); ++it) {
-            m_layer.set(it->cell, it->before);
-            m_touched.insert(it->cell);
+            store(it->cell, it->before);
             cells.push_back(it->cell);
         }
     }
@@ -118,6 +114,14 @@ void EditLayerModel::clearAll() {
     applyChanges(changes);
 }
 
+void EditLayerModel::store(const WorldCell& w, int value) {
+    m_layer.set(w, value);
+    if (m_sent.get(w) == value)
+        m_unsent.erase(w);
+    else
+        m_unsent.insert(w);
+}
+
 void EditLayerModel::finishChange(const std::vector<WorldCell>& cells) {
     ++m_revision;
     if (!cells.empty()) emit cellsChanged(cells);
@@ -126,21 +130,20 @@ void EditLayerModel::finishChange(const std::vector<WorldCell>& cells) {
 
 EditLayerPtr EditLayerModel::takeSnapshot() {
     m_sent = m_layer;
-    m_touched.clear();
+    m_unsent.clear();
     emit changed();
     return std::make_shared<const EditLayer>(m_layer);
 }
 
 EditChangesPtr EditLayerModel::takePendingChanges() {
     auto out = std::make_shared<std::vector<EditChange>>();
-    for (const WorldCell& w : m_touched) {
+    out->reserve(m_unsent.size());
+    for (const WorldCell& w : m_unsent) {
         const std::int8_t v = m_layer.get(w);
-        if (m_sent.get(w) != v) {
-            out->push_back({w, v});
-            m_sent.set(w, v);
-        }
+        out->push_back({w, v});
+        m_sent.set(w, v);
     }
-    m_touched.clear();
+    m_unsent.clear();
     emit changed();
     return out;
 }

@@ -45,12 +45,15 @@ public:
     Q_INVOKABLE void clearAll();
 
     int count() const { return static_cast<int>(m_layer.size()); }
-    int pendingCount() const { return static_cast<int>(m_touched.size()); }
+    // Cells whose edit differs from what the merger was last sent (the one "unsent" count).
+    int pendingCount() const { return static_cast<int>(m_unsent.size()); }
     bool canUndo() const { return !m_undo.empty(); }
     bool canRedo() const { return !m_redo.empty(); }
     // Increases with every change of the layer.
     quint64 revision() const { return m_revision; }
 
+    // The layer as the merger was last sent it (the one owner of the "sent" state).
+    const EditLayer& sentLayer() const { return m_sent; }
     // An immutable copy of the whole layer to send; marks everything as sent.
     EditLayerPtr takeSnapshot();
     // The changes since the last send (whole or incremental); marks them as sent.
@@ -70,10 +73,12 @@ private:
     using Stroke = std::vector<CellChange>;
     void replay(const Stroke& s, bool forward);
     void finishChange(const std::vector<WorldCell>& cells);
+    // Sets w in the layer and keeps m_unsent in step with it.
+    void store(const WorldCell& w, int value);
 
     EditLayer m_layer;
     EditLayer m_sent;
-    std::unordered_set<WorldCell, WorldCellHash> m_touched;  // cells changed since last send
+    std::unordered_set<WorldCell, WorldCellHash> m_unsent;  // cells where m_layer != m_sent
     std::vector<Stroke> m_undo, m_redo;
     Stroke m_stroke;
     std::vector<WorldCell> m_stroke_cells;

@@ -1,9 +1,9 @@
 // augmap: the desktop application. Loads Augmap.Ui's Main.qml on the built-in lab simulation,
 // a scenario (--scenario NAME) or a CARMEN log given as an argument.
 #include <QtQml/qqmlextensionplugin.h>
+#include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
-#include <QGuiApplication>
 #include <QQmlApplicationEngine>
 #include <QQuickStyle>
 #include <QTimer>
@@ -45,7 +45,8 @@ int main(int argc, char* argv[]) {
         return 1;
     }
 
-    QGuiApplication app(argc, argv);
+    // QApplication, not QGuiApplication: the plots are Qt Charts, built on Graphics View.
+    QApplication app(argc, argv);
     QGuiApplication::setApplicationName(QStringLiteral("augmap"));
     QGuiApplication::setOrganizationName(QStringLiteral("augmap"));
     QGuiApplication::setApplicationVersion(QStringLiteral(AUGMAP_VERSION));

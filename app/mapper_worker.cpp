@@ -1,6 +1,5 @@
 #include "mapper_worker.h"
 
-#include <cmath>
 #include <exception>
 
 #include "pipeline/mapping_pipeline.h"
@@ -27,10 +26,7 @@ void MapperWorker::start(SourceSpecPtr spec) {
         emit failed(QString::fromStdString(e.what()));
         return;
     }
-    m_prev_robot.reset();
-    m_prev_merged.reset();
-    m_prev_robot_source.reset();
-    m_prev_merged_source.reset();
+    m_snapshots.reset();
     m_edits_revision = 0;
     m_run_id = spec->run_id;
     emit runStarted(QString::fromStdString(m_pipeline->source().description()));
@@ -129,48 +125,14 @@ void MapperWorker::tick() {
 }
 
 void MapperWorker::emitSnapshot(MapUpdate&& u) {
-    auto s = std::make_shared<MapSnapshot>();
-    // A quiet cycle republishes the same arrays: the snapshot then shares the same tiled grids.
-    // Otherwise only the tiles that differ from the last snapshot's are copied.
-    auto tiled = [](const std::shared_ptr<const OccupancyGrid>& now,
-                    const std::shared_ptr<const OccupancyGrid>& before_source,
-                    const std::shared_ptr<const TiledGrid>& before) {
-        if (now == before_source && before) return before;
-        return std::make_shared<const TiledGrid>(*now, before.get());
-    };
-    s->robot = tiled(u.robot, m_prev_robot_source, m_prev_robot);
-    s->merged = tiled(u.merged, m_prev_merged_source, m_prev_merged);
-    s->pose = u.pose;
-    s->trajectory = std::make_shared<const std::vector<TimedPose>>(std::move(u.trajectory));
-    const LaserScan& scan = u.last_scan;
-    const Pose2D laser = u.pose.compose(scan.laser_offset);
-    s->scan_points.reserve(scan.ranges.size());
-    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-        if (!scan.isHit(i)) continue;
-        const double a =
-            laser.theta + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-        s->scan_points.emplace_back(static_cast<float>(laser.x + scan.ranges[i] * std::cos(a)),
-                                    static_cast<float>(laser.y + scan.ranges[i] * std::sin(a)));
-    }
-    s->stamp = u.stamp;
-    s->start_stamp = u.start_stamp;
-    s->scans_processed = u.scans_processed;
-    s->map_updates = u.map_updates;
-    s->run_id = m_run_id;
-    s->edits_revision = m_edits_revision;
-    s->health = u.health;
-    s->progress = u.progress;
     // Live accuracy when the source knows the truth; skipped on huge maps to keep the cycle short.
+    std::optional<MapAccuracy> accuracy;
     if (const auto* sim = dynamic_cast<const SimulatorSource*>(&m_pipeline->source());
         sim && u.navigation && u.navigation->info().cellCount() <= kMaxLiveAccuracyCells) {
         if (const std::optional<Pose2D> frame = mapFrameInWorld(*sim))
-            s->accuracy = computeMapAccuracy(*u.navigation, sim->groundTruth(), *frame);
+            accuracy = computeMapAccuracy(*u.navigation, sim->groundTruth(), *frame);
     }
-    m_prev_robot = s->robot;
-    m_prev_merged = s->merged;
-    m_prev_robot_source = u.robot;
-    m_prev_merged_source = u.merged;
-    emit snapshotReady(std::move(s));
+    emit snapshotReady(m_snapshots.build(std::move(u), m_run_id, m_edits_revision, accuracy));
 }
 
 }  // namespace augmap

@@ -7,11 +7,9 @@
 #include <memory>
 
 #include "map_snapshot.h"
+#include "snapshot_builder.h"
 
 namespace augmap {
-
-class MappingPipeline;
-struct MapUpdate;
 
 // Runs source -> mapper -> merger in its own thread. A parentless QObject moved to a QThread:
 // it is driven only through its slots (queued, typed) and answers only through its signals,
@@ -60,9 +58,7 @@ private:
     double m_sensor_start = 0.0;
     quint64 m_edits_revision = 0;
     std::uint64_t m_run_id = 0;
-    // The grids of the last snapshot, and the pipeline's arrays they were made from.
-    std::shared_ptr<const TiledGrid> m_prev_robot, m_prev_merged;
-    std::shared_ptr<const OccupancyGrid> m_prev_robot_source, m_prev_merged_source;
+    SnapshotBuilder m_snapshots;
 };
 
 }  // namespace augmap

@@ -1,30 +1,20 @@
 #include "session_controller.h"
 
 #include <QCoreApplication>
-
+#include <QDir>
+#include <QSettings>
 #include <QStandardPaths>
 
 #include <utility>
 
-#include "io/atomic_file.h"
-#include "io/map_picture.h"
-#include "io/map_yaml.h"
-#include "io/session.h"
-#include "mapper_worker.h"
+#include "local_path.h"
+#include "session_files.h"
 #include "sim/scenario.h"
+#include "snapshot_builder.h"
 
 namespace augmap {
 
 namespace {
-
-QString toLocalPath(const QString& pathOrUrl) {
-    const QUrl url(pathOrUrl);
-    return url.isLocalFile() ? url.toLocalFile() : pathOrUrl;
-}
-
-std::filesystem::path fsPath(const QString& pathOrUrl) {
-    return toLocalPath(pathOrUrl).toStdString();
-}
 
 std::filesystem::path defaultStateDir() {
     const QByteArray env = qgetenv("AUGMAP_STATE_DIR");
@@ -32,53 +22,54 @@ std::filesystem::path defaultStateDir() {
     return QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation).toStdString();
 }
 
-nlohmann::json cellsToJson(const EditLayer& layer) {
-    nlohmann::json cells = nlohmann::json::array();
-    for (const auto& [w, v] : layer.cells()) cells.push_back({w.x, w.y, v});
-    return cells;
+// The operator's settings: the user's QSettings, or beside the journal when $AUGMAP_STATE_DIR
+// is set (tests, several instances side by side).
+std::unique_ptr<QSettings> openSettings() {
+    const QByteArray env = qgetenv("AUGMAP_STATE_DIR");
+    if (!env.isEmpty())
+        return std::make_unique<QSettings>(QString::fromLocal8Bit(env) + "/settings.ini",
+                                           QSettings::IniFormat);
+    return std::make_unique<QSettings>();
+}
+
+const char* const kViewModeNames[] = {"merged", "robot", "side", "difference"};
+
+std::vector<EditChange> cellsOf(const EditLayer& layer) {
+    std::vector<EditChange> changes;
+    changes.reserve(layer.size());
+    for (const auto& [w, v] : layer.cells()) changes.push_back({w, v});
+    return changes;
 }
 
 }  // namespace
 
 SessionController::SessionController(QObject* parent)
-    : QObject(parent), m_edits(this), m_keepout(this), m_state_dir(defaultStateDir()) {
-    qRegisterMetaType<MapSnapshotPtr>();
-    qRegisterMetaType<EditLayerPtr>();
-    qRegisterMetaType<EditChangesPtr>();
-    qRegisterMetaType<SourceSpecPtr>();
-    qRegisterMetaType<Pose2D>();
-
+    : QObject(parent),
+      m_edits(this),
+      m_keepout(this),
+      m_run(this),
+      m_status(this),
+      m_journal(defaultStateDir(), this),
+      m_export(
+          [this] {
+              const MapSnapshotPtr& s = m_status.latest();
+              return MapExport::Source{s ? s->robot : nullptr, &m_edits.layer(),
+                                       &m_keepout.layer()};
+          },
+          this),
+      m_settings(openSettings()) {
     m_spec.scenario_dirs =
         defaultScenarioDirs(QCoreApplication::applicationDirPath().toStdString());
-    m_thread.setObjectName(QStringLiteral("augmap-mapper"));
-    m_worker = new MapperWorker;  // parentless, so it can move to the thread
-    m_worker->moveToThread(&m_thread);
-    connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
-    connect(this, &SessionController::startRequested, m_worker, &MapperWorker::start);
-    connect(this, &SessionController::stopRequested, m_worker, &MapperWorker::stop);
-    connect(this, &SessionController::editsOut, m_worker, &MapperWorker::setEdits);
-    connect(this, &SessionController::editChangesOut, m_worker, &MapperWorker::applyEditChanges);
-    connect(this, &SessionController::speedOut, m_worker, &MapperWorker::setSpeed);
-    connect(this, &SessionController::pausedOut, m_worker, &MapperWorker::setPaused);
-    connect(this, &SessionController::poseOut, m_worker, &MapperWorker::resetPose);
-    connect(m_worker, &MapperWorker::snapshotReady, this, &SessionController::onSnapshot);
-    connect(m_worker, &MapperWorker::failed, this, &SessionController::onFailed);
-    connect(m_worker, &MapperWorker::runStarted, this, [this](const QString& d) {
-        m_source_name = d;
-        m_running = true;
-        m_finished = false;
-        emit stateChanged();
-    });
-    connect(m_worker, &MapperWorker::runFinished, this, [this](quint64) {
-        m_finished = true;
-        emit stateChanged();
-        emit runFinished();
-    });
-    connect(m_worker, &MapperWorker::editsAcknowledged, this, [this](quint64 rev) {
+    connect(&m_run, &RunControl::snapshotArrived, this, &SessionController::onSnapshot);
+    connect(&m_run, &RunControl::failed, this, &SessionController::setError);
+    connect(&m_export, &MapExport::failed, this, &SessionController::setError);
+    connect(&m_run, &RunControl::editsAcknowledged, this, [this](quint64 rev) {
         m_acked = rev;
         emit editsAcknowledged(rev);
     });
-    m_thread.start();
+    connect(&m_run, &RunControl::stateChanged, this, [this] {
+        if (m_settings->value("speed").toDouble() != m_run.speed()) storeSettings();
+    });
 
     m_sync_timer.setSingleShot(true);
     m_sync_timer.setInterval(100);
@@ -86,21 +77,19 @@ SessionController::SessionController(QObject* parent)
     connect(&m_edits, &EditLayerModel::changed, this, [this] {
         if (m_auto_sync && m_edits.pendingCount() > 0 && !m_sync_timer.isActive())
             m_sync_timer.start();
+        emit unsavedChanged();
     });
-    checkJournal();
+    connect(&m_keepout, &EditLayerModel::changed, this, &SessionController::unsavedChanged);
+    applyViewSettings(
+        {{"speed", m_settings->value("speed", 1.0).toDouble()},
+         {"auto_sync", m_settings->value("autoSync", false).toBool()},
+         {"view_mode", m_settings->value("viewMode", "merged").toString().toStdString()}});
 }
 
 SessionController::~SessionController() {
-    m_thread.quit();
-    m_thread.wait();
-    // A clean end with every sent edit saved: the journal has nothing left to protect.
-    if (m_journal && !m_unsaved) {
-        const std::filesystem::path p = m_journal->path();
-        m_journal.reset();
-        std::error_code ec;
-        std::filesystem::remove(p, ec);
-        std::filesystem::remove(journalSourcePath(), ec);
-    }
+    // A clean end with every sent edit saved: the journal has nothing left to protect. With
+    // unsaved edits the journal stays, as after a crash (the window asks before it closes).
+    if (!m_journal.hasUnsaved()) m_journal.endRun();
 }
 
 void SessionController::setError(const QString& message) {
@@ -108,181 +97,109 @@ void SessionController::setError(const QString& message) {
     emit errorOccurred(message);
 }
 
-void SessionController::checkJournal() {
-    m_recoverable = 0;
-    m_recoverable_source.clear();
-    std::error_code ec;
-    if (!std::filesystem::exists(journalPath(), ec)) return;
-    try {
-        const JournalReplay replay = EditJournal::replay(journalPath());
-        EditLayer layer(replay.resolution > 0 ? replay.resolution : 0.05);
-        replay.applyTo(layer);
-        m_recoverable = static_cast<int>(layer.size());
-        const nlohmann::json src = nlohmann::json::parse(readFileBytes(journalSourcePath()));
-        m_recoverable_source = QString::fromStdString(src.value("location", std::string("?")));
-    } catch (const std::exception& e) {
-        if (m_recoverable == 0)
-            m_recoverable_source.clear();
-        else
-            m_recoverable_source =
-                QStringLiteral("(unknown source: %1)").arg(QString::fromUtf8(e.what()));
-    }
-    emit recoveryChanged();
+bool SessionController::unsavedEdits() const {
+    const bool changed = m_edits.revision() != m_saved_edits_revision ||
+                         m_keepout.revision() != m_saved_keepout_revision;
+    const bool anything = m_edits.count() > 0 || m_keepout.count() > 0 || !m_session_file.isEmpty();
+    return (changed && anything) || m_journal.hasUnsaved();
 }
 
-void SessionController::discardJournal() {
-    std::error_code ec;
-    std::filesystem::rename(journalPath(), journalPath().string() + ".1", ec);
-    std::filesystem::remove(journalSourcePath(), ec);
-    m_recoverable = 0;
-    m_recoverable_source.clear();
-    emit recoveryChanged();
+void SessionController::markClean() {
+    m_saved_edits_revision = m_edits.revision();
+    m_saved_keepout_revision = m_keepout.revision();
+    emit unsavedChanged();
 }
 
-bool SessionController::restoreJournal() {
-    try {
-        const JournalReplay replay = EditJournal::replay(journalPath());
-        SourceSpec spec = m_spec;
-        sourceSpecFromJson(nlohmann::json::parse(readFileBytes(journalSourcePath())), spec);
-        EditLayer layer(replay.resolution);
-        replay.applyTo(layer);
-        m_recoverable = 0;
-        emit recoveryChanged();
-        m_journal.emplace(journalPath(), replay.resolution);  // go on appending to it
-        m_restoring = true;
-        start(std::move(spec));
-        m_edits.reset(replay.resolution);
-        std::vector<EditChange> changes;
-        for (const auto& [w, v] : layer.cells()) changes.push_back({w, v});
-        m_edits.applyChanges(changes);
-        sendMap();
-        emit notice(tr("Restored %1 edits from the journal").arg(changes.size()));
-        return true;
-    } catch (const std::exception& e) {
-        setError(
-            tr("Cannot restore the journal %1: %2")
-                .arg(QString::fromStdString(journalPath().string()), QString::fromUtf8(e.what())));
-        return false;
-    }
+// --- settings ---------------------------------------------------------------------------
+
+nlohmann::json SessionController::viewSettingsJson() const {
+    return {{"speed", m_run.speed()},
+            {"auto_sync", m_auto_sync},
+            {"view_mode", kViewModeNames[static_cast<int>(m_view_mode)]}};
 }
 
-bool SessionController::journal(const std::vector<EditChange>& changes) {
-    if (changes.empty()) return true;
-    try {
-        if (!m_journal) {
-            std::error_code ec;
-            std::filesystem::create_directories(m_state_dir, ec);
-            std::filesystem::remove(journalPath(), ec);  // a new run's journal
-            m_journal.emplace(journalPath(), m_edits.layer().resolution());
-        }
-        m_journal->append(sensorTime(), changes);
-        m_unsaved = true;
-        return true;
-    } catch (const std::exception& e) {
-        setError(tr("Edit journal not written (a crash could lose these edits): %1")
-                     .arg(QString::fromUtf8(e.what())));
-        return false;
-    }
+void SessionController::applyViewSettings(const nlohmann::json& j) {
+    if (const auto s = j.find("speed"); s != j.end() && s->is_number()) m_run.setSpeed(*s);
+    if (const auto a = j.find("auto_sync"); a != j.end() && a->is_boolean()) setAutoSync(*a);
+    if (const auto v = j.find("view_mode"); v != j.end() && v->is_string())
+        for (int i = 0; i < 4; ++i)
+            if (*v == kViewModeNames[i]) setViewMode(static_cast<ViewMode>(i));
 }
 
-void SessionController::start(SourceSpec spec) {
-    if (spec.scenario_dirs.empty()) spec.scenario_dirs = m_spec.scenario_dirs;
-    if (m_recoverable > 0) discardJournal();  // kept aside as <journal>.1, never overwritten
-    const bool restoring = std::exchange(m_restoring, false);
-    if (!restoring && m_journal) {
-        // A new run replaces this one: unsaved sent edits stay on disk as <journal>.1.
-        m_journal.reset();
-        if (m_unsaved) discardJournal();
-    }
-    m_unsaved = false;
-    try {
-        std::error_code ec;
-        std::filesystem::create_directories(m_state_dir, ec);
-        writeFileAtomic(journalSourcePath(), sourceSpecToJson(spec).dump());
-    } catch (const std::exception& e) {
-        setError(tr("Crash journal disabled: %1").arg(QString::fromUtf8(e.what())));
-    }
-    m_spec = std::move(spec);
-    m_spec.run_id = ++m_run_id;
-    // A new run starts with a clean edit layer and keepout zone (restore and open put theirs
-    // back right after); sent edits of the old run are in the journal kept aside.
-    m_edits.reset(m_edits.layer().resolution());
-    m_keepout.reset(m_keepout.layer().resolution());
-    m_latest.reset();
-    m_view.reset();
-    m_sent_layer.reset();
-    m_finished = false;
-    m_last_error.clear();
-    emit latestChanged();
-    emit viewSnapshotChanged();
-    emit speedOut(m_speed);
-    emit pausedOut(m_paused);
-    emit startRequested(std::make_shared<const SourceSpec>(m_spec));
-    emit stateChanged();
-}
-
-void SessionController::startScenario(const QString& name) {
-    SourceSpec s = m_spec;
-    s.kind = SourceSpec::Kind::Scenario;
-    s.location = name.toStdString();
-    start(std::move(s));
-}
-
-void SessionController::openLog(const QString& pathOrUrl) {
-    const QUrl url(pathOrUrl);
-    const QString path = url.isLocalFile() ? url.toLocalFile() : pathOrUrl;
-    SourceSpec s = m_spec;
-    s.kind = SourceSpec::Kind::CarmenLog;
-    s.location = path.toStdString();
-    start(std::move(s));
-}
-
-void SessionController::stop() {
-    emit stopRequested();
-    m_running = false;
-    emit stateChanged();
-}
-
-void SessionController::setPaused(bool p) {
-    if (p == m_paused) return;
-    m_paused = p;
-    emit pausedOut(p);
-    emit stateChanged();
-}
-
-void SessionController::setSpeed(double s) {
-    if (s < 0) s = 1.0;
-    if (s == m_speed) return;
-    m_speed = s;
-    emit speedOut(s);
-    emit stateChanged();
+void SessionController::storeSettings() {
+    m_settings->setValue("speed", m_run.speed());
+    m_settings->setValue("autoSync", m_auto_sync);
+    m_settings->setValue("viewMode", kViewModeNames[static_cast<int>(m_view_mode)]);
 }
 
 void SessionController::setLiveView(bool live) {
     if (live == m_live) return;
     m_live = live;
-    emit stateChanged();
+    emit settingsChanged();
     if (live) acquireMap();
 }
 
 void SessionController::setAutoSync(bool on) {
     if (on == m_auto_sync) return;
     m_auto_sync = on;
-    emit stateChanged();
+    storeSettings();
+    emit settingsChanged();
     if (on) syncPending();
 }
 
-QString SessionController::mapperName() const {
-    return m_spec.mapper == SourceSpec::MapperKind::ParticleFilter ? QStringLiteral("rbpf")
-                                                                   : QStringLiteral("odometry");
+void SessionController::setViewMode(ViewMode mode) {
+    if (mode == m_view_mode) return;
+    m_view_mode = mode;
+    storeSettings();
+    emit settingsChanged();
 }
 
-void SessionController::setMapperName(const QString& name) {
-    const auto k = name == QLatin1String("odometry") ? SourceSpec::MapperKind::Odometry
-                                                     : SourceSpec::MapperKind::ParticleFilter;
-    if (k == m_spec.mapper) return;
-    m_spec.mapper = k;
-    emit stateChanged();
+// --- runs -------------------------------------------------------------------------------
+
+SourceSpec SessionController::baseSpec() const {
+    SourceSpec s = m_spec;
+    s.resume.reset();  // an opened session's map belongs to that run only
+    return s;
+}
+
+void SessionController::start(SourceSpec spec) {
+    startWith(std::move(spec), QString());
+}
+
+void SessionController::startWith(SourceSpec spec, const QString& session_file) {
+    if (spec.scenario_dirs.empty()) spec.scenario_dirs = m_spec.scenario_dirs;
+    spec.mapper = m_run.mapper();
+    nlohmann::json source = sourceSpecToJson(spec);
+    if (!session_file.isEmpty()) source["session"] = session_file.toStdString();
+    m_journal.beginRun(std::move(source));
+    m_spec = std::move(spec);
+    // A new run starts with a clean edit layer and keepout zone (restore and open put theirs
+    // back right after); sent edits of the old run are in the journal kept aside.
+    m_edits.reset(m_edits.layer().resolution());
+    m_keepout.reset(m_keepout.layer().resolution());
+    m_status.clear();
+    m_view.reset();
+    m_acked = 0;
+    m_last_error.clear();
+    m_session_file = session_file;
+    m_spec.run_id = m_run.start(m_spec);
+    markClean();
+    emit latestChanged();
+    emit viewSnapshotChanged();
+}
+
+void SessionController::startScenario(const QString& name) {
+    SourceSpec s = baseSpec();
+    s.kind = SourceSpec::Kind::Scenario;
+    s.location = name.toStdString();
+    start(std::move(s));
+}
+
+void SessionController::openLog(const QString& pathOrUrl) {
+    SourceSpec s = baseSpec();
+    s.kind = SourceSpec::Kind::CarmenLog;
+    s.location = localPath(pathOrUrl).string();
+    start(std::move(s));
 }
 
 QString SessionController::scenarioDescription(const QString& name) const {
@@ -301,13 +218,19 @@ QStringList SessionController::scenarios() const {
     return names;
 }
 
+QString SessionController::documentsFolder() const {
+    const QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    return docs.isEmpty() || !QDir(docs).exists() ? QDir::homePath() : docs;
+}
+
 void SessionController::onSnapshot(MapSnapshotPtr s) {
-    if (s->run_id != m_run_id) return;  // still in the queue from a run that was replaced
-    const bool first = !m_latest || !m_view;
-    m_latest = std::move(s);
-    if (first && !m_edits.count() && m_latest->merged) {
-        m_edits.reset(m_latest->merged->info().resolution);
-        if (!m_keepout.count()) m_keepout.reset(m_latest->merged->info().resolution);
+    const bool first = !m_status.latest() || !m_view;
+    m_status.update(s);
+    if (first && !m_edits.count() && s->merged) {
+        const bool dirty = unsavedEdits();
+        m_edits.reset(s->merged->info().resolution);
+        if (!m_keepout.count()) m_keepout.reset(s->merged->info().resolution);
+        if (!dirty) markClean();
     }
     emit latestChanged();
     if (m_live || first)
@@ -318,73 +241,79 @@ void SessionController::onSnapshot(MapSnapshotPtr s) {
 
 void SessionController::presentSnapshot(MapSnapshotPtr s) {
     auto copy = std::make_shared<MapSnapshot>(*s);
-    copy->run_id = m_run_id;
+    copy->run_id = m_run.runId();
     onSnapshot(std::move(copy));
 }
 
-void SessionController::onFailed(const QString& message) {
-    m_running = false;
-    emit stateChanged();
-    setError(message);
+void SessionController::acquireMap() {
+    if (!m_status.latest() || m_view == m_status.latest()) return;
+    m_view = m_status.latest();
+    emit viewSnapshotChanged();
 }
 
-void SessionController::acquireMap() {
-    if (!m_latest || m_view == m_latest) return;
-    m_view = m_latest;
-    emit viewSnapshotChanged();
+// --- edits to the merger ----------------------------------------------------------------
+
+bool SessionController::journalChanges(const std::vector<EditChange>& changes) {
+    try {
+        m_journal.append(m_status.sensorTime(), changes, m_edits.layer().resolution());
+        return true;
+    } catch (const std::exception& e) {
+        setError(tr("Edit journal not written (a crash could lose these edits): %1")
+                     .arg(QString::fromUtf8(e.what())));
+        return false;
+    }
 }
 
 void SessionController::sendMap() {
     m_sync_timer.stop();
-    const EditLayer before = m_sent_layer ? *m_sent_layer : EditLayer(m_edits.layer().resolution());
-    journal(m_edits.layer().diffFrom(before));
-    m_sent_layer = m_edits.takeSnapshot();
-    m_last_sent = static_cast<int>(m_sent_layer->size());
-    emit editsOut(m_sent_layer, m_edits.revision());
+    journalChanges(*m_edits.takePendingChanges());
+    auto layer = std::make_shared<const EditLayer>(m_edits.sentLayer());
+    m_last_sent = static_cast<int>(layer->size());
+    m_run.sendEdits(std::move(layer), m_edits.revision());
     emit editsSent(m_last_sent);
+    emit unsavedChanged();
 }
 
 void SessionController::syncPending() {
     if (m_edits.pendingCount() == 0) return;
     EditChangesPtr changes = m_edits.takePendingChanges();
     if (changes->empty()) return;
-    journal(*changes);
+    journalChanges(*changes);
     m_last_sent = static_cast<int>(changes->size());
-    EditLayer sent = m_sent_layer ? *m_sent_layer : EditLayer(m_edits.layer().resolution());
-    for (const EditChange& c : *changes) sent.apply(c);
-    m_sent_layer = std::make_shared<const EditLayer>(std::move(sent));
-    emit editChangesOut(changes, m_edits.layer().resolution(), m_edits.revision());
+    m_run.sendChanges(std::move(changes), m_edits.layer().resolution(), m_edits.revision());
     emit editsSent(m_last_sent);
+    emit unsavedChanged();
 }
 
-bool SessionController::requireMap(const char* what) {
-    if (m_latest) return true;
-    setError(tr("Nothing to %1 yet: no map has arrived").arg(QLatin1String(what)));
-    return false;
+void SessionController::correctPose(double x, double y, double theta, double stamp) {
+    m_run.resetPose(Pose2D{x, y, theta}, stamp);
+    emit poseCorrectionRequested();
 }
 
-MergeResult SessionController::currentMerge() const {
-    Merger merger;  // the operator's whole edit layer, sent or not: what they see
-    merger.setEdits(m_edits.layer());
-    return merger.merge(m_latest->robot->toGrid());
+int SessionController::sentEditAt(int cx, int cy) const {
+    if (!m_view) return 0;
+    return m_edits.sentLayer().get(m_view->merged->info().toWorldCell({cx, cy}));
 }
+
+// --- session files and the journal -------------------------------------------------------
 
 bool SessionController::saveSession(const QString& pathOrUrl) {
-    if (!requireMap("save")) return false;
-    const std::filesystem::path file = fsPath(pathOrUrl);
+    const MapSnapshotPtr& latest = m_status.latest();
+    if (!latest) {
+        setError(tr("Nothing to save yet: no map has arrived"));
+        return false;
+    }
+    const std::filesystem::path file = localPath(pathOrUrl);
     try {
         Session s;
-        s.robot_map = m_latest->robot->toGrid();
+        s.robot_map = latest->robot->toGrid();
         s.edits = m_edits.layer();
-        s.trajectory = *m_latest->trajectory;
-        s.settings = {{"source", sourceSpecToJson(m_spec)},
-                      {"stamp", m_latest->stamp},
-                      {"keepout", cellsToJson(m_keepout.layer())}};
-        augmap::saveSession(file, s);
-        if (m_journal) m_journal->rotate();
-        m_unsaved = false;
+        s.keepout = m_keepout.layer();
+        s.trajectory = *latest->trajectory;
+        writeSessionFile(file, std::move(s), m_spec, latest->stamp, viewSettingsJson());
+        m_journal.markSaved();
         m_session_file = QString::fromStdString(file.string());
-        emit stateChanged();
+        markClean();
         emit notice(tr("Saved session %1").arg(m_session_file));
         return true;
     } catch (const std::exception& e) {
@@ -394,116 +323,62 @@ bool SessionController::saveSession(const QString& pathOrUrl) {
 }
 
 bool SessionController::openSession(const QString& pathOrUrl) {
-    const std::filesystem::path file = fsPath(pathOrUrl);
-    Session s;
-    SourceSpec spec = m_spec;
-    EditLayer keepout(0.05);
-    double stamp = 0.0;
+    const std::filesystem::path file = localPath(pathOrUrl);
+    SessionFile f;
     try {
-        s = loadSession(file);  // nothing below changes unless the whole file is good
-        if (!s.settings.contains("source"))
-            throw IoError(file, "settings.source is missing: the session does not say what to map");
-        sourceSpecFromJson(s.settings.at("source"), spec);
-        stamp = s.settings.value("stamp", s.trajectory.empty() ? 0.0 : s.trajectory.back().stamp);
-        keepout = EditLayer(s.robot_map.info().resolution);
-        for (const auto& c : s.settings.value("keepout", nlohmann::json::array()))
-            keepout.set({c.at(0).get<std::int64_t>(), c.at(1).get<std::int64_t>()},
-                        c.at(2).get<int>());
+        f = readSessionFile(file, baseSpec());  // nothing below changes unless all is good
     } catch (const std::exception& e) {
         setError(QString::fromUtf8(e.what()));
         return false;
     }
-    auto resume = std::make_shared<ResumeState>();
-    resume->robot_map = s.robot_map;
-    resume->trajectory = s.trajectory;
-    resume->stamp = stamp;
-    spec.resume = resume;
-    start(spec);
-    const double res = s.robot_map.info().resolution;
+    startWith(f.spec, QString::fromStdString(file.string()));
+    applyViewSettings(f.view_settings);
+    const double res = f.session.robot_map.info().resolution;
     m_edits.reset(res);
     m_keepout.reset(res);
-    std::vector<EditChange> changes;
-    for (const auto& [w, v] : s.edits.cells()) changes.push_back({w, v});
-    m_edits.applyChanges(changes);
-    changes.clear();
-    for (const auto& [w, v] : keepout.cells()) changes.push_back({w, v});
-    m_keepout.applyChanges(changes);
-    // Show the saved map at once; mapping resumes from where it ended.
-    auto snap = std::make_shared<MapSnapshot>();
-    Merger merger;
-    merger.setEdits(s.edits);
-    snap->robot = std::make_shared<const TiledGrid>(s.robot_map);
-    snap->merged = std::make_shared<const TiledGrid>(merger.merge(s.robot_map).h);
-    snap->trajectory = std::make_shared<const std::vector<TimedPose>>(s.trajectory);
-    if (!s.trajectory.empty()) snap->pose = s.trajectory.back().pose;
-    snap->stamp = stamp;
-    snap->start_stamp = s.trajectory.empty() ? stamp : s.trajectory.front().stamp;
-    presentSnapshot(snap);
+    m_edits.applyChanges(cellsOf(f.session.edits));
+    m_keepout.applyChanges(cellsOf(f.session.keepout));
+    // Show the saved map at once, built as the worker builds its snapshots; mapping resumes
+    // from where it ended.
+    SnapshotBuilder builder;
+    presentSnapshot(builder.build(sessionUpdate(f.session, f.stamp), m_run.runId(), 0));
     sendMap();
-    m_unsaved = false;
-    m_session_file = QString::fromStdString(file.string());
-    emit stateChanged();
+    m_journal.markSaved();  // the file holds all of it
+    markClean();
     return true;
 }
 
-namespace {
-void saveMapOrThrow(const OccupancyGrid& g, const std::filesystem::path& yaml) {
-    MapSaveOptions o;
-    o.trinary_free_max = kOccupiedThreshold - 1;  // augmap's rule: occupied iff >= 60
-    o.trinary_occupied_min = kOccupiedThreshold;
-    saveMap(g, yaml, o);
-}
-}  // namespace
-
-bool SessionController::exportWith(const std::function<void()>& write) {
-    if (!requireMap("export")) return false;
+bool SessionController::restoreJournal() {
     try {
-        write();
+        CrashJournal::Recovered r = m_journal.takeRecovered();
+        if (r.source.contains("session")) {
+            if (!openSession(QString::fromStdString(r.source.at("session").get<std::string>())))
+                return false;
+        } else {
+            SourceSpec spec = baseSpec();
+            sourceSpecFromJson(r.source, spec);
+            start(std::move(spec));
+            m_edits.reset(r.replay.resolution);
+        }
+        EditLayer restored = m_edits.layer();  // the session's edits, or none
+        r.replay.applyTo(restored);
+        const std::vector<EditChange> changes = restored.diffFrom(m_edits.layer());
+        m_edits.applyChanges(changes);
+        sendMap();
+        emit notice(tr("Restored %1 edits from the journal").arg(changes.size()));
         return true;
     } catch (const std::exception& e) {
-        setError(QString::fromUtf8(e.what()));
+        setError(tr("Cannot restore the journal %1: %2")
+                     .arg(QString::fromStdString(m_journal.path().string()),
+                          QString::fromUtf8(e.what())));
         return false;
     }
 }
 
-bool SessionController::exportMergedMap(const QString& pathOrUrl) {
-    return exportWith([&] { saveMapOrThrow(currentMerge().m, fsPath(pathOrUrl)); });
-}
-
-bool SessionController::exportRobotMap(const QString& pathOrUrl) {
-    return exportWith([&] { saveMapOrThrow(m_latest->robot->toGrid(), fsPath(pathOrUrl)); });
-}
-
-bool SessionController::exportEditLayer(const QString& pathOrUrl) {
-    return exportWith([&] {
-        OccupancyGrid u = m_edits.layer().toGrid(m_latest->robot->info());
-        for (auto& v : u.mutableData())
-            v = v == kEditOccupied ? 100 : v == kEditFree ? 0 : kUnknown;
-        saveMapOrThrow(u, fsPath(pathOrUrl));
-    });
-}
-
-bool SessionController::exportKeepoutMask(const QString& pathOrUrl) {
-    return exportWith([&] {
-        OccupancyGrid k = m_keepout.layer().toGrid(m_latest->robot->info());
-        for (auto& v : k.mutableData()) v = v == kEditOccupied ? 100 : 0;
-        saveMapOrThrow(k, fsPath(pathOrUrl));
-    });
-}
-
-bool SessionController::exportMapPicture(const QString& pathOrUrl) {
-    return exportWith(
-        [&] { writeMapPicture(currentMerge().h, fsPath(pathOrUrl), &m_edits.layer()); });
-}
-
-void SessionController::correctPose(double x, double y, double theta, double stamp) {
-    emit poseOut(Pose2D{x, y, theta}, stamp);
-    emit poseCorrectionRequested();
-}
-
-int SessionController::sentEditAt(int cx, int cy) const {
-    if (!m_sent_layer || !m_view) return 0;
-    return m_sent_layer->get(m_view->merged->info().toWorldCell({cx, cy}));
+void SessionController::discardEdits() {
+    m_sync_timer.stop();
+    m_journal.endRun();
+    markClean();
 }
 
 }  // namespace augmap

@@ -12,5 +12,28 @@ qt_add_qml_module(augmap_ui
         MapStatusBar.qml
         HealthPanel.qml
         ToolButtonText.qml
+        AppActions.qml
+        AppMenu.qml
+        AppMenuItem.qml
+        SaveFileDialog.qml
+        PlotsWindow.qml
+    RESOURCES
+        icons/add.svg
+        icons/delete.svg
+        icons/erase.svg
+        icons/keepout.svg
+        icons/line.svg
+        icons/open.svg
+        icons/pan.svg
+        icons/pause.svg
+        icons/play.svg
+        icons/pose.svg
+        icons/rect.svg
+        icons/redo.svg
+        icons/revert.svg
+        icons/save.svg
+        icons/undo.svg
+        icons/zoom-in.svg
+        icons/zoom-out.svg
 )
 target_link_libraries(augmap_ui PRIVATE augmap_core Qt6::Quick)

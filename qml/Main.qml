@@ -12,7 +12,10 @@ ApplicationWindow {
     height: 860
     visible: true
     color: "#546e7a"  // outside the map: clearly not a map colour
-    title: session.sourceName.length > 0 ? qsTr("augmap — %1").arg(session.sourceName) : qsTr("augmap")
+    // "*" marks edits not saved in a session file, as editors do.
+    title: (sessionController.unsavedEdits ? "*" : "")
+           + (sessionController.run.sourceName.length > 0 ? qsTr("%1 — augmap").arg(sessionController.run.sourceName)
+                                                          : qsTr("augmap"))
 
     // Set by main.cpp from the command line.
     property string startupScenario: "lab"
@@ -20,10 +23,11 @@ ApplicationWindow {
     property string startupMapper: "rbpf"
     property bool autoStart: true
 
-    // merged | robot | side (robot left, merged right) | difference
-    property string viewMode: "merged"
+    // What the view shows (SessionController.ViewMode; kept in QSettings and the session).
+    readonly property int viewMode: sessionController.viewMode
     readonly property SessionController session: sessionController
     readonly property TileGridItem grid: tileGrid
+    readonly property AppActions actions: appActions
 
     SessionController {
         id: sessionController
@@ -31,10 +35,22 @@ ApplicationWindow {
         onErrorOccurred: message => errorDialog.open()
     }
 
+    AppActions {
+        id: appActions
+        session: sessionController
+        grid: tileGrid
+        onOpenLogRequested: openDialog.open()
+        onOpenSessionRequested: openSessionDialog.open()
+        onSaveAsRequested: window.askSaveSession(false)
+        onExportRequested: kind => window.askExport(kind)
+        onQuitRequested: window.close()
+        onPlotsRequested: { plotsWindow.show(); plotsWindow.raise(); }
+    }
+
     Component.onCompleted: {
-        sessionController.mapperName = startupMapper;
+        sessionController.run.mapperName = startupMapper;
         if (!autoStart) return;
-        if (sessionController.recoverableEdits > 0) {
+        if (sessionController.journal.recoverableEdits > 0) {
             restoreDialog.open();  // it starts the run once the operator has decided
             return;
         }
@@ -43,35 +59,41 @@ ApplicationWindow {
         tileGrid.forceActiveFocus();
     }
 
+    // Quitting with edits not saved asks first: save, discard or cancel.
+    property bool closeConfirmed: false
+    onClosing: close => {
+        if (closeConfirmed || !sessionController.unsavedEdits) return;
+        close.accepted = false;
+        quitDialog.open();
+    }
+    function quitNow() {
+        closeConfirmed = true;
+        window.close();
+    }
+
     menuBar: MenuBar {
-        Menu {
+        AppMenu {
             title: qsTr("&File")
-            Action { text: qsTr("&Open log…"); shortcut: StandardKey.Open; onTriggered: openDialog.open() }
-            Action { text: qsTr("Open &session…"); shortcut: "Ctrl+Shift+O"; onTriggered: openSessionDialog.open() }
-            Action {
-                text: qsTr("&Save session");
-                shortcut: StandardKey.Save
-                enabled: sessionController.hasLatest
-                onTriggered: sessionController.sessionFile.length > 0 ? sessionController.saveSession(sessionController.sessionFile)
-                                                                      : saveSessionDialog.open()
-            }
-            Action { text: qsTr("Save session &as…"); enabled: sessionController.hasLatest; onTriggered: saveSessionDialog.open() }
-            Menu {
+            AppMenuItem { action: appActions.openLog }
+            AppMenuItem { action: appActions.openSession }
+            AppMenuItem { action: appActions.save }
+            AppMenuItem { action: appActions.saveAs }
+            AppMenu {
                 title: qsTr("&Export")
-                enabled: sessionController.hasLatest
-                Action { text: qsTr("Merged map (for navigation)…"); onTriggered: exportDialog.ask("merged") }
-                Action { text: qsTr("Robot-only map…"); onTriggered: exportDialog.ask("robot") }
-                Action { text: qsTr("Edit layer…"); onTriggered: exportDialog.ask("edits") }
-                Action { text: qsTr("Keepout mask (nav2 costmap filter)…"); onTriggered: exportDialog.ask("keepout") }
-                Action { text: qsTr("Map picture (PNG)…"); onTriggered: exportDialog.ask("picture") }
-                Action { text: qsTr("Screenshot of the view (PNG)…"); onTriggered: exportDialog.ask("screenshot") }
+                enabled: sessionController.status.hasLatest
+                Action { text: qsTr("Merged map (for navigation)…"); onTriggered: window.askExport("merged") }
+                Action { text: qsTr("Robot-only map…"); onTriggered: window.askExport("robot") }
+                Action { text: qsTr("Edit layer…"); onTriggered: window.askExport("edits") }
+                Action { text: qsTr("Keepout mask (nav2 costmap filter)…"); onTriggered: window.askExport("keepout") }
+                Action { text: qsTr("Map picture (PNG)…"); onTriggered: window.askExport("picture") }
+                Action { text: qsTr("Screenshot of the view (PNG)…"); onTriggered: window.askExport("screenshot") }
             }
-            Menu {
+            AppMenu {
                 id: scenarioMenu
-                title: qsTr("&Simulate scenario")
+                title: qsTr("S&imulate scenario")
                 Instantiator {
                     model: sessionController.scenarios
-                    delegate: MenuItem {
+                    delegate: AppMenuItem {
                         id: scenarioItem
                         required property string modelData
                         readonly property string description:
@@ -91,55 +113,81 @@ ApplicationWindow {
                 }
             }
             MenuSeparator {}
-            Action { text: qsTr("&Quit"); shortcut: StandardKey.Quit; onTriggered: Qt.quit() }
+            AppMenuItem { action: appActions.quit }
         }
-        Menu {
+        AppMenu {
             title: qsTr("&Edit")
-            Action { text: qsTr("&Undo"); shortcut: "Ctrl+Z"; enabled: sessionController.editLayer.canUndo; onTriggered: sessionController.editLayer.undo() }
-            Action { text: qsTr("&Redo"); shortcut: "Ctrl+Shift+Z"; enabled: sessionController.editLayer.canRedo; onTriggered: sessionController.editLayer.redo() }
+            AppMenuItem { action: appActions.undo }
+            AppMenuItem { action: appActions.redo }
             MenuSeparator {}
-            Action { text: qsTr("Clear all edits"); enabled: sessionController.editLayer.count > 0; onTriggered: sessionController.editLayer.clearAll() }
-            Action { text: qsTr("&Send map"); shortcut: "Ctrl+Return"; onTriggered: sessionController.sendMap() }
+            AppMenuItem { action: appActions.clearEdits }
+            AppMenuItem { action: appActions.send }
+            AppMenuItem { action: appActions.autoSync }
         }
-        Menu {
+        AppMenu {
+            title: qsTr("&Tools")
+            AppMenuItem { action: appActions.panTool }
+            AppMenuItem { action: appActions.addTool }
+            AppMenuItem { action: appActions.deleteTool }
+            AppMenuItem { action: appActions.lineTool }
+            AppMenuItem { action: appActions.rectTool }
+            AppMenuItem { action: appActions.eraseTool }
+            AppMenuItem { action: appActions.revertTool }
+            AppMenuItem { action: appActions.poseTool }
+            AppMenuItem { action: appActions.keepoutTool }
+        }
+        AppMenu {
             title: qsTr("&View")
-            Action { text: qsTr("Zoom &in"); shortcut: StandardKey.ZoomIn; onTriggered: tileGrid.zoomIn() }
-            Action { text: qsTr("Zoom &out"); shortcut: StandardKey.ZoomOut; onTriggered: tileGrid.zoomOut() }
-            Action { text: qsTr("Initial view (10 m)"); shortcut: "Ctrl+0"; onTriggered: tileGrid.resetView() }
-            Action { text: qsTr("&Acquire map"); shortcut: "Ctrl+R"; onTriggered: sessionController.acquireMap() }
-            Action { text: qsTr("&Live view"); checkable: true; checked: sessionController.liveView; onTriggered: sessionController.liveView = checked }
+            AppMenuItem { action: appActions.zoomIn }
+            AppMenuItem { action: appActions.zoomOut }
+            AppMenuItem { action: appActions.resetView; text: qsTr("Initial view (10 m)") }
+            AppMenuItem { action: appActions.fit; text: qsTr("Fit the map") }
             MenuSeparator {}
-            Action { text: qsTr("Merged map"); checkable: true; checked: window.viewMode === "merged"; onTriggered: window.viewMode = "merged" }
-            Action { text: qsTr("Robot map only"); checkable: true; checked: window.viewMode === "robot"; onTriggered: window.viewMode = "robot" }
-            Action { text: qsTr("Robot and merged side by side"); checkable: true; checked: window.viewMode === "side"; onTriggered: window.viewMode = "side" }
-            Action { text: qsTr("Difference overlay"); shortcut: "Ctrl+D"; checkable: true; checked: window.viewMode === "difference"; onTriggered: window.viewMode = "difference" }
+            AppMenuItem { action: appActions.acquire }
+            AppMenuItem { action: appActions.live; text: qsTr("&Live view") }
+            MenuSeparator {}
+            AppMenuItem { action: appActions.viewMerged }
+            AppMenuItem { action: appActions.viewRobot }
+            AppMenuItem { action: appActions.viewSide }
+            AppMenuItem { action: appActions.viewDifference }
+            MenuSeparator {}
+            AppMenuItem { action: appActions.plots }
         }
-        Menu {
+        AppMenu {
             title: qsTr("&Robot")
-            Action { text: sessionController.paused ? qsTr("&Play") : qsTr("&Pause"); shortcut: "Space"; onTriggered: sessionController.paused = !sessionController.paused }
-            Action { text: qsTr("Speed 1x"); checkable: true; checked: sessionController.speed === 1; onTriggered: sessionController.speed = 1 }
-            Action { text: qsTr("Speed 4x"); checkable: true; checked: sessionController.speed === 4; onTriggered: sessionController.speed = 4 }
-            Action { text: qsTr("As fast as possible"); checkable: true; checked: sessionController.speed === 0; onTriggered: sessionController.speed = 0 }
+            AppMenuItem { action: appActions.playPause }
+            AppMenuItem { action: appActions.speed1 }
+            AppMenuItem { action: appActions.speed4 }
+            AppMenuItem { action: appActions.speedMax }
             MenuSeparator {}
-            Action { text: qsTr("Particle filter mapper (next run)"); checkable: true; checked: sessionController.mapperName === "rbpf"; onTriggered: sessionController.mapperName = "rbpf" }
-            Action { text: qsTr("Odometry-only mapper (next run)"); checkable: true; checked: sessionController.mapperName === "odometry"; onTriggered: sessionController.mapperName = "odometry" }
+            AppMenuItem { action: appActions.mapperRbpf }
+            AppMenuItem { action: appActions.mapperOdometry }
         }
     }
 
     header: MapToolBar {
         session: sessionController
         grid: tileGrid
+        actions: appActions
     }
 
-    footer: MapStatusBar {
-        session: sessionController
-        grid: tileGrid
+    footer: Column {
+        HealthPanel {
+            width: window.width
+            session: sessionController
+            onPlotsRequested: appActions.plots.trigger()
+        }
+        MapStatusBar {
+            width: window.width
+            session: sessionController
+            grid: tileGrid
+        }
     }
 
     TileGridItem {
         id: robotGrid
         objectName: "robotGrid"
-        visible: window.viewMode === "side"
+        visible: window.viewMode === SessionController.SideBySide
         anchors.left: parent.left
         anchors.top: parent.top
         anchors.bottom: parent.bottom
@@ -165,8 +213,8 @@ ApplicationWindow {
         anchors.bottom: parent.bottom
         session: sessionController
         focus: true
-        displayMode: window.viewMode === "robot" ? TileGridItem.Robot
-                     : window.viewMode === "difference" ? TileGridItem.Difference : TileGridItem.Merged
+        displayMode: window.viewMode === SessionController.Robot ? TileGridItem.Robot
+                     : window.viewMode === SessionController.Difference ? TileGridItem.Difference : TileGridItem.Merged
 
         Label {
             anchors.centerIn: parent
@@ -175,13 +223,6 @@ ApplicationWindow {
                                                          : qsTr("Waiting for the first map…")
             color: "#555"
         }
-    }
-
-    HealthPanel {
-        session: sessionController
-        anchors.right: parent.right
-        anchors.top: parent.top
-        anchors.margins: 8
     }
 
     Rectangle {
@@ -224,38 +265,96 @@ ApplicationWindow {
         onAccepted: sessionController.openSession(selectedFile.toString())
     }
 
-    FileDialog {
-        id: saveSessionDialog
-        title: qsTr("Save the session")
-        fileMode: FileDialog.SaveFile
-        defaultSuffix: "augmap"
-        nameFilters: [qsTr("augmap sessions (*.augmap)")]
-        onAccepted: sessionController.saveSession(selectedFile.toString())
+    // Save dialogs: a path field, Enter saves, an existing file is replaced only when confirmed.
+    property string lastFolder: ""
+    property bool quitAfterSave: false
+    function baseName() {
+        const src = sessionController.run.sourceName;
+        const name = src.substring(src.lastIndexOf("/") + 1).replace(/(\.(log|clf|gz|json))+$/, "");
+        return name.length > 0 ? name : "augmap";
+    }
+    function askSaveSession(thenQuit) {
+        quitAfterSave = thenQuit;
+        const f = sessionController.sessionFile;
+        saveSessionDialog.openIn(f.length > 0 ? f.substring(0, f.lastIndexOf("/")) : lastFolder,
+                                 f.length > 0 ? f.substring(f.lastIndexOf("/") + 1) : baseName() + ".augmap");
+    }
+    function askExport(kind) {
+        const png = kind === "picture" || kind === "screenshot";
+        exportDialog.kind = kind;
+        exportDialog.defaultSuffix = png ? "png" : "yaml";
+        exportDialog.filterLabel = png ? qsTr("PNG picture") : qsTr("map_server map: the YAML and its image beside it");
+        exportDialog.title = png ? qsTr("Export a picture") : qsTr("Export a map");
+        const suffix = {merged: "-merged", robot: "-robot", edits: "-edits", keepout: "-keepout",
+                        picture: "-map", screenshot: "-view"}[kind];
+        exportDialog.openIn(lastFolder, baseName() + suffix + "." + exportDialog.defaultSuffix);
     }
 
-    FileDialog {
-        id: exportDialog
-        property string kind: "merged"
-        function ask(k) {
-            kind = k;
-            const png = k === "picture" || k === "screenshot";
-            defaultSuffix = png ? "png" : "yaml";
-            nameFilters = png ? [qsTr("PNG pictures (*.png)")] : [qsTr("map_server maps (*.yaml)")];
-            title = png ? qsTr("Export a picture") : qsTr("Export a map (YAML + image beside it)");
-            open();
+    SaveFileDialog {
+        id: saveSessionDialog
+        objectName: "saveSessionDialog"
+        title: qsTr("Save the session")
+        folder: sessionController.documentsFolder
+        defaultSuffix: "augmap"
+        filterLabel: qsTr("augmap session (robot map, edits, keepout, trajectory, settings)")
+        onFileChosen: path => {
+            window.lastFolder = folder;
+            if (sessionController.saveSession(path) && window.quitAfterSave) window.quitNow();
         }
-        fileMode: FileDialog.SaveFile
-        onAccepted: {
-            const f = selectedFile.toString();
-            if (kind === "merged") sessionController.exportMergedMap(f);
-            else if (kind === "robot") sessionController.exportRobotMap(f);
-            else if (kind === "edits") sessionController.exportEditLayer(f);
-            else if (kind === "keepout") sessionController.exportKeepoutMask(f);
-            else if (kind === "picture") sessionController.exportMapPicture(f);
+        onRejected: window.quitAfterSave = false
+    }
+
+    SaveFileDialog {
+        id: exportDialog
+        objectName: "exportDialog"
+        property string kind: "merged"
+        folder: sessionController.documentsFolder
+        acceptText: qsTr("Export")
+        onFileChosen: path => {
+            window.lastFolder = folder;
+            const e = sessionController.exporter;
+            if (kind === "merged") e.exportMergedMap(path);
+            else if (kind === "robot") e.exportRobotMap(path);
+            else if (kind === "edits") e.exportEditLayer(path);
+            else if (kind === "keepout") e.exportKeepoutMask(path);
+            else if (kind === "picture") e.exportMapPicture(path);
             else tileGrid.grabToImage(result => {
-                if (!result.saveToFile(selectedFile)) sessionController.notice(qsTr("Could not write %1").arg(f));
+                if (!result.saveToFile(path)) sessionController.notice(qsTr("Could not write %1").arg(path));
             });
         }
+    }
+
+    Dialog {
+        id: quitDialog
+        objectName: "quitDialog"
+        title: qsTr("Save the session before quitting?")
+        anchors.centerIn: parent
+        modal: true
+        standardButtons: Dialog.Save | Dialog.Discard | Dialog.Cancel
+        Label {
+            width: Math.min(520, window.width - 80)
+            wrapMode: Text.Wrap
+            text: qsTr("%1 edits (%2 not sent to the merger) are not saved in a session file. Without saving they are lost.")
+                  .arg(sessionController.editLayer.count).arg(sessionController.editLayer.pendingCount)
+        }
+        onAccepted: {
+            if (sessionController.sessionFile.length > 0) {
+                if (sessionController.saveSession(sessionController.sessionFile)) window.quitNow();
+            } else {
+                window.askSaveSession(true);
+            }
+        }
+        onDiscarded: {
+            sessionController.discardEdits();
+            close();
+            window.quitNow();
+        }
+    }
+
+    PlotsWindow {
+        id: plotsWindow
+        status: sessionController.status
+        particles: sessionController.status.particles
     }
 
     Dialog {
@@ -269,12 +368,12 @@ ApplicationWindow {
         Label {
             width: Math.min(560, window.width - 80)
             wrapMode: Text.Wrap
-            text: qsTr("The last run (%1) ended without saving. %2 edits it had sent to the merger are in the crash journal.\n\nRestore them and map that source again?")
-                  .arg(sessionController.recoverableSource).arg(sessionController.recoverableEdits)
+            text: qsTr("The last run (%1) ended without saving. %2 cells it had edited and sent to the merger are in the crash journal.\n\nRestore them and map that source again?")
+                  .arg(sessionController.journal.recoverableSource).arg(sessionController.journal.recoverableEdits)
         }
         onAccepted: sessionController.restoreJournal()
         onRejected: {
-            sessionController.discardJournal();
+            sessionController.journal.discardRecovered();
             if (window.startupLog.length > 0) sessionController.openLog(window.startupLog);
             else sessionController.startScenario(window.startupScenario);
         }

@@ -3,18 +3,51 @@ import QtQuick.Controls
 import QtQuick.Layouts
 import Augmap.Core
 
-// Cursor cell (index, world position, value), sensor time and scans processed.
+// The cell under the cursor in words (index, world position, what the merged and the robot
+// map hold there, the operator's edit), run time, scans, the source and its progress. The cell
+// text follows the map under a still pointer: a new map, an edit or undo refreshes it.
 ToolBar {
     id: bar
     required property SessionController session
     required property TileGridItem grid
     position: ToolBar.Footer
 
-    function valueText(h, g, u) {
-        if (g === -2) return "";
-        const robot = g < 0 ? qsTr("unknown") : g;
-        const edit = u === 100 ? qsTr(", added") : (u === -100 ? qsTr(", deleted") : "");
-        return qsTr("H %1 (robot %2%3)").arg(h).arg(robot).arg(edit);
+    // Bumped whenever what lies under the pointer may have changed without the pointer moving.
+    property int refresh: 0
+    Connections {
+        target: bar.grid
+        function onMapChanged() { ++bar.refresh; }
+    }
+    Connections {
+        target: bar.session
+        function onViewSnapshotChanged() { Qt.callLater(() => ++bar.refresh); }
+    }
+    Connections {
+        target: bar.session.editLayer
+        function onChanged() { ++bar.refresh; }
+    }
+
+    // An occupancy value in words: -1 unknown, 0..100 free / occupied with its probability.
+    function occupancyText(v) {
+        if (v < 0) return qsTr("unknown");
+        return v >= 60 ? qsTr("occupied (%1 %)").arg(v) : qsTr("free (%1 %)").arg(v);
+    }
+    function editText(u) {
+        return u === 100 ? qsTr("added by you") : u === -100 ? qsTr("deleted by you")
+             : u === -1 ? qsTr("forced unknown") : "";
+    }
+    function cellText() {
+        bar.refresh;  // a dependency: re-evaluated on refresh
+        if (!bar.grid.cursorInside) return qsTr("Cursor outside the map");
+        const cx = bar.grid.cursorCellX, cy = bar.grid.cursorCellY;
+        const h = bar.grid.mergedValueAt(cx, cy), g = bar.grid.robotValueAt(cx, cy);
+        const u = bar.grid.editValueAt(cx, cy);
+        if (g === -2) return qsTr("Cursor outside the map");
+        let t = qsTr("Cell %1, %2 · x %3 m, y %4 m · merged: %5 · robot: %6")
+                .arg(cx).arg(cy).arg(bar.grid.cursorWorldX.toFixed(2)).arg(bar.grid.cursorWorldY.toFixed(2))
+                .arg(occupancyText(h === -100 ? 0 : h)).arg(occupancyText(g));
+        const e = editText(u);
+        return e.length > 0 ? t + " · " + e : t;
     }
 
     RowLayout {
@@ -24,32 +57,36 @@ ToolBar {
         spacing: 16
         Label {
             objectName: "cursorLabel"
-            Layout.preferredWidth: 420
-            text: bar.grid.cursorInside
-                  ? qsTr("cell (%1, %2)  x %3 m  y %4 m  %5")
-                        .arg(bar.grid.cursorCellX).arg(bar.grid.cursorCellY)
-                        .arg(bar.grid.cursorWorldX.toFixed(2)).arg(bar.grid.cursorWorldY.toFixed(2))
-                        .arg(bar.valueText(bar.grid.cursorValue, bar.grid.cursorRobotValue, bar.grid.cursorEdit))
-                  : qsTr("cursor outside the map")
+            Layout.preferredWidth: 560
+            elide: Text.ElideRight
+            text: bar.cellText()
         }
         Label {
             objectName: "timeLabel"
-            text: qsTr("t = %1 s").arg(bar.session.runTime.toFixed(1))
+            text: qsTr("t = %1 s").arg(bar.session.status.runTime.toFixed(1))
         }
         Label {
             objectName: "scansLabel"
-            text: qsTr("%1 scans, %2 maps").arg(bar.session.scansProcessed).arg(bar.session.mapUpdates)
+            text: qsTr("%1 scans, %2 maps").arg(bar.session.status.scansProcessed).arg(bar.session.status.mapUpdates)
         }
         Label {
-            text: bar.grid.hasMap ? qsTr("%1 x %2 cells @ %3 m").arg(bar.grid.mapWidth).arg(bar.grid.mapHeight).arg(bar.grid.resolution) : ""
-        }
-        Label {
+            objectName: "sourceLabel"
             Layout.fillWidth: true
             horizontalAlignment: Text.AlignRight
             elide: Text.ElideLeft
             text: bar.session.lastError.length > 0 ? bar.session.lastError
-                  : (bar.session.finished ? qsTr("%1: finished").arg(bar.session.sourceName) : bar.session.sourceName)
-            color: bar.session.lastError.length > 0 ? "#c62828" : palette.text
+                  : (bar.session.run.finished ? qsTr("%1: finished").arg(bar.session.run.sourceName) : bar.session.run.sourceName)
+            color: bar.session.lastError.length > 0 ? "#c62828" : palette.windowText
+        }
+        ProgressBar {
+            objectName: "progressBar"
+            Layout.preferredWidth: 120
+            from: 0
+            to: 1
+            value: bar.session.status.progress
+            ToolTip.visible: progressHover.hovered
+            ToolTip.text: qsTr("%1 % of the source").arg(Math.round(bar.session.status.progress * 100))
+            HoverHandler { id: progressHover }
         }
     }
 }

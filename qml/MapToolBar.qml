@@ -3,214 +3,141 @@ import QtQuick.Controls
 import QtQuick.Layouts
 import Augmap.Core
 
-// Map acquisition, editing tools, zoom and playback.
+// Map acquisition, editing tools, zoom and playback: one row that fits 1280 px. Tools and
+// view buttons are icons with their name and shortcut in the tooltip; the buttons take their
+// text, shortcut, icon and state from the shared actions.
 ToolBar {
     id: bar
     required property SessionController session
     required property TileGridItem grid
+    // The window's actions; a toolbar on its own (a test) makes its own.
+    property AppActions actions: null
+    readonly property AppActions acts: actions ? actions : ownActions.item
 
-    // Wraps onto a second row when the window is narrow.
-    Flow {
-        id: flow
-        width: parent.width
+    Loader {
+        id: ownActions
+        active: !bar.actions
+        sourceComponent: AppActions { session: bar.session; grid: bar.grid }
+    }
+
+    component IconButton: ToolButtonText {
+        display: AbstractButton.IconOnly
+        icon.width: 20
+        icon.height: 20
+        icon.color: "transparent"  // the icons' own colours (they match the map's)
+        implicitWidth: icon.width + leftPadding + rightPadding
+        tip: bar.acts ? bar.acts.tip(action ? action.text.replace("&", "") : "", action) : ""
+    }
+
+    RowLayout {
+        id: row
+        objectName: "toolRow"
+        anchors.fill: parent
         spacing: 2
 
         ToolButtonText {
             objectName: "acquireButton"
+            action: bar.acts.acquire
             text: qsTr("Acquire map")
-            tip: qsTr("Pull the latest merged map into the view")
-            enabled: bar.session.hasLatest && !bar.session.viewIsLatest
-            onClicked: bar.session.acquireMap()
+            tip: bar.acts.tip(qsTr("Pull the latest merged map into the view"), action)
         }
         ToolButtonText {
             objectName: "sendButton"
-            text: bar.session.editLayer.pendingCount > 0
-                  ? qsTr("Send map (%1)").arg(bar.session.editLayer.pendingCount) : qsTr("Send map")
+            action: bar.acts.send
             widestText: qsTr("Send map (%1)").arg(88888)
-            tip: qsTr("Send the edit layer to the merger")
+            tip: bar.acts.tip(qsTr("Send the edit layer to the merger"), action)
             highlighted: bar.session.editLayer.pendingCount > 0
-            onClicked: bar.session.sendMap()
         }
         CheckBox {
             objectName: "liveCheck"
+            action: bar.acts.live
             text: qsTr("Live")
             focusPolicy: Qt.NoFocus
-            checked: bar.session.liveView
-            onToggled: bar.session.liveView = checked
             ToolTip.visible: hovered
+            ToolTip.delay: 600
             ToolTip.text: qsTr("Show every new map as it arrives")
         }
         CheckBox {
             objectName: "autoSyncCheck"
+            action: bar.acts.autoSync
             text: qsTr("Auto-sync")
             focusPolicy: Qt.NoFocus
-            checked: bar.session.autoSync
-            onToggled: bar.session.autoSync = checked
             ToolTip.visible: hovered
+            ToolTip.delay: 600
             ToolTip.text: qsTr("Send edits to the merger as they are made")
         }
         ToolSeparator {}
 
-        ButtonGroup { id: tools }
-        ToolButtonText {
-            objectName: "panTool"
-            text: qsTr("Pan")
-            tip: qsTr("Drag to move the view (right or middle drag always pans)")
-            checkable: true
-            ButtonGroup.group: tools
-            checked: bar.grid.tool === TileGridItem.Pan
-            onClicked: bar.grid.tool = TileGridItem.Pan
-        }
-        ToolButtonText {
-            objectName: "addTool"
-            text: qsTr("Add tile")
-            tip: qsTr("Click or drag on free cells to mark them occupied")
-            checkable: true
-            ButtonGroup.group: tools
-            checked: bar.grid.tool === TileGridItem.Add
-            onClicked: bar.grid.tool = TileGridItem.Add
-        }
-        ToolButtonText {
-            objectName: "deleteTool"
-            text: qsTr("Delete tile")
-            tip: qsTr("Click or drag on occupied cells to mark them free (Esc)")
-            checkable: true
-            ButtonGroup.group: tools
-            checked: bar.grid.tool === TileGridItem.Delete
-            onClicked: bar.grid.tool = TileGridItem.Delete
-        }
-        ToolButtonText {
-            objectName: "lineTool"
-            text: qsTr("Line")
-            tip: qsTr("Drag a wall or glass pane (width: the brush)")
-            checkable: true
-            ButtonGroup.group: tools
-            checked: bar.grid.tool === TileGridItem.Line
-            onClicked: bar.grid.tool = TileGridItem.Line
-        }
-        ToolButtonText {
-            objectName: "rectTool"
-            text: qsTr("Rect")
-            tip: qsTr("Drag a table or shelf (Shift: outline only)")
-            checkable: true
-            ButtonGroup.group: tools
-            checked: bar.grid.tool === TileGridItem.Rect
-            onClicked: bar.grid.tool = TileGridItem.Rect
-        }
-        ToolButtonText {
-            objectName: "eraseTool"
-            text: qsTr("Erase")
-            tip: qsTr("Drag over chairs, ghosts or noise: the robot's obstacles there become free")
-            checkable: true
-            ButtonGroup.group: tools
-            checked: bar.grid.tool === TileGridItem.Erase
-            onClicked: bar.grid.tool = TileGridItem.Erase
-        }
-        ToolButtonText {
-            objectName: "revertTool"
-            text: qsTr("Revert")
-            tip: qsTr("Drag over cells to drop your edits there (back to the robot's map)")
-            checkable: true
-            ButtonGroup.group: tools
-            checked: bar.grid.tool === TileGridItem.Revert
-            onClicked: bar.grid.tool = TileGridItem.Revert
-        }
-        ToolButtonText {
-            objectName: "poseTool"
-            text: qsTr("Pose")
-            tip: qsTr("Correct the robot's pose: press where it really is, drag towards its heading")
-            checkable: true
-            ButtonGroup.group: tools
-            checked: bar.grid.tool === TileGridItem.Pose
-            onClicked: bar.grid.tool = TileGridItem.Pose
-        }
+        IconButton { objectName: "panTool"; action: bar.acts.panTool
+                     tip: bar.acts.tip(qsTr("Pan: drag to move the view (right or middle drag always pans)"), action) }
+        IconButton { objectName: "addTool"; action: bar.acts.addTool
+                     tip: bar.acts.tip(qsTr("Add tile: click or drag on free cells to mark them occupied"), action) }
+        IconButton { objectName: "deleteTool"; action: bar.acts.deleteTool
+                     tip: bar.acts.tip(qsTr("Delete tile: click or drag on occupied cells to mark them free"), action) }
+        IconButton { objectName: "lineTool"; action: bar.acts.lineTool
+                     tip: bar.acts.tip(qsTr("Line: drag a wall or glass pane (width: the brush)"), action) }
+        IconButton { objectName: "rectTool"; action: bar.acts.rectTool
+                     tip: bar.acts.tip(qsTr("Rect: drag a table or shelf (Shift: outline only)"), action) }
+        IconButton { objectName: "eraseTool"; action: bar.acts.eraseTool
+                     tip: bar.acts.tip(qsTr("Erase: drag over chairs, ghosts or noise; the robot's obstacles there become free"), action) }
+        IconButton { objectName: "revertTool"; action: bar.acts.revertTool
+                     tip: bar.acts.tip(qsTr("Revert: drag over cells to drop your edits there"), action) }
+        IconButton { objectName: "poseTool"; action: bar.acts.poseTool
+                     tip: bar.acts.tip(qsTr("Pose: press where the robot really is, drag towards its heading"), action) }
+        IconButton { objectName: "keepoutTool"; action: bar.acts.keepoutTool
+                     tip: bar.acts.tip(qsTr("Keepout: paint a keepout zone for nav2 (Shift-drag erases)"), action) }
         ComboBox {
+            id: brushBox
             objectName: "brushBox"
             focusPolicy: Qt.NoFocus
-            implicitWidth: 92
             readonly property var radii: [0, 0.05, 0.1, 0.25, 0.5]
             model: [qsTr("1 cell"), qsTr("r 5 cm"), qsTr("r 10 cm"), qsTr("r 25 cm"), qsTr("r 50 cm")]
             currentIndex: Math.max(0, radii.indexOf(bar.grid.brushRadius))
             onActivated: index => bar.grid.brushRadius = radii[index]
+            // Wide enough for the widest entry and the arrow: no "r 25 cr".
+            TextMetrics { id: widestBrush; font: brushBox.font; text: qsTr("r 50 cm") }
+            implicitWidth: Math.ceil(widestBrush.advanceWidth) + leftPadding + rightPadding + 4
             ToolTip.visible: hovered
-            ToolTip.text: qsTr("Brush size")
-        }
-        ToolButtonText {
-            objectName: "keepoutTool"
-            text: qsTr("Keepout")
-            tip: qsTr("Paint a keepout zone for nav2's costmap filter (Shift-drag erases)")
-            checkable: true
-            ButtonGroup.group: tools
-            checked: bar.grid.tool === TileGridItem.Keepout
-            onClicked: bar.grid.tool = TileGridItem.Keepout
+            ToolTip.delay: 600
+            ToolTip.text: qsTr("Brush size of Add, Delete, Line and Keepout")
         }
         ToolSeparator {}
-        ToolButtonText {
-            objectName: "undoButton"
-            text: qsTr("Undo")
-            tip: qsTr("Undo the last edit (Ctrl+Z)")
-            enabled: bar.session.editLayer.canUndo
-            onClicked: bar.session.editLayer.undo()
-        }
-        ToolButtonText {
-            objectName: "redoButton"
-            text: qsTr("Redo")
-            tip: qsTr("Redo (Ctrl+Shift+Z)")
-            enabled: bar.session.editLayer.canRedo
-            onClicked: bar.session.editLayer.redo()
-        }
+        IconButton { objectName: "undoButton"; action: bar.acts.undo }
+        IconButton { objectName: "redoButton"; action: bar.acts.redo }
         ToolSeparator {}
-        ToolButtonText {
-            objectName: "zoomOutButton"
-            text: "\u2212"
-            tip: qsTr("Zoom out (-)")
-            onClicked: bar.grid.zoomOut()
-        }
-        ToolButtonText {
-            objectName: "zoomInButton"
-            text: "+"
-            tip: qsTr("Zoom in (+)")
-            onClicked: bar.grid.zoomIn()
-        }
+        IconButton { objectName: "zoomOutButton"; action: bar.acts.zoomOut
+                     tip: bar.acts.tip(qsTr("Zoom out (also -)"), action) }
+        IconButton { objectName: "zoomInButton"; action: bar.acts.zoomIn
+                     tip: bar.acts.tip(qsTr("Zoom in (also +)"), action) }
         ToolButtonText {
             objectName: "resetViewButton"
-            text: qsTr("10 m")
-            tip: qsTr("Initial view: 10 m x 10 m from the map's lower-left corner")
-            onClicked: bar.grid.resetView()
+            action: bar.acts.resetView
+            tip: bar.acts.tip(qsTr("Initial view: 10 m x 10 m from the map's lower-left corner"), action)
         }
         ToolButtonText {
             objectName: "fitButton"
+            action: bar.acts.fit
             text: qsTr("Fit")
-            tip: qsTr("Show the whole map")
-            onClicked: bar.grid.fitMap()
+            tip: bar.acts.tip(qsTr("Show the whole map"), action)
         }
         ToolSeparator {}
-        ToolButtonText {
+        IconButton {
             objectName: "playButton"
-            text: bar.session.paused ? qsTr("Play") : qsTr("Pause")
-            widestText: qsTr("Pause")
-            tip: qsTr("Pause or resume the robot (Space)")
-            onClicked: bar.session.paused = !bar.session.paused
+            action: bar.acts.playPause
+            tip: bar.acts.tip(qsTr("Pause or resume the robot"), action)
         }
         ComboBox {
             objectName: "speedBox"
             focusPolicy: Qt.NoFocus
             model: [qsTr("1x"), qsTr("4x"), qsTr("Max")]
             readonly property var speeds: [1, 4, 0]
-            currentIndex: speeds.indexOf(bar.session.speed) >= 0 ? speeds.indexOf(bar.session.speed) : 0
-            onActivated: index => bar.session.speed = speeds[index]
-            implicitWidth: 80
-        }
-        ProgressBar {
-            objectName: "progressBar"
-            width: 120
-            anchors.verticalCenter: undefined
-            from: 0
-            to: 1
-            value: bar.session.progress
+            currentIndex: Math.max(0, speeds.indexOf(bar.session.run.speed))
+            onActivated: index => bar.session.run.speed = speeds[index]
+            implicitWidth: 76
             ToolTip.visible: hovered
-            ToolTip.text: qsTr("%1 % of the source").arg(Math.round(bar.session.progress * 100))
-            HoverHandler {}
+            ToolTip.delay: 600
+            ToolTip.text: qsTr("Playback speed")
         }
+        Item { Layout.fillWidth: true }
     }
 }

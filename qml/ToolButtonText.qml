@@ -1,9 +1,8 @@
 import QtQuick
 import QtQuick.Controls
 
-// A compact toolbar button with a text label and a tooltip. A label that changes (a count,
-// Play / Pause) keeps the width of `widestText`, so the toolbar does not re-flow and move the
-// buttons under the operator's pointer.
+// A compact toolbar button with a tooltip. A label that changes (a count) keeps the width of
+// `widestText`, so the toolbar does not re-flow and move the buttons under the pointer.
 ToolButton {
     id: control
     property string tip: ""

@@ -12,6 +12,7 @@ PACKAGES=(
   qml6-module-qtquick-window qml6-module-qtquick-templates qml6-module-qtquick-dialogs
   qml6-module-qtqml-workerscript qml6-module-qttest
   qml6-module-qt-labs-folderlistmodel
+  qml6-module-qtcharts libqt6svg6
   dpkg-dev file valgrind
   librsvg2-bin appstream desktop-file-utils
 )

@@ -79,6 +79,32 @@ private slots:
         QCOMPARE(m.count(), 2);
         QCOMPARE(m.layer().get({3, 5}), std::int8_t(-100));
     }
+    // Defect 8: "unsent" counts the cells that differ from what the merger was sent, so the
+    // panel ("Edits N (M unsent)") and the Send button agree with the layer after any undo.
+    void unsentCountsOnlyCellsThatDifferFromTheSent() {
+        EditLayerModel m;
+        m.reset(0.05);
+        std::vector<EditChange> rect;
+        for (int y = 0; y < 12; ++y)
+            for (int x = 0; x < 26; ++x) rect.push_back({{x, y}, 100});
+        m.applyChanges(rect);  // 312 cells, never sent
+        QCOMPARE(m.pendingCount(), 312);
+        m.undo();
+        QCOMPARE(m.count(), 0);
+        QCOMPARE(m.pendingCount(), 0);  // nothing differs from what the merger has
+        m.redo();
+        QCOMPARE(m.pendingCount(), 312);
+        QCOMPARE(m.takePendingChanges()->size(), std::size_t(312));
+        QCOMPARE(m.pendingCount(), 0);
+        QVERIFY(m.sentLayer() == m.layer());
+        m.setCell({0, 0}, -100);  // a sent cell changed...
+        QCOMPARE(m.pendingCount(), 1);
+        m.undo();  // ...and back: the merger already has it
+        QCOMPARE(m.pendingCount(), 0);
+        QCOMPARE(m.takePendingChanges()->size(), std::size_t(0));
+        m.undo();  // the whole rectangle, which was sent: 312 removals to send
+        QCOMPARE(m.pendingCount(), 312);
+    }
 };
 
 QTEST_GUILESS_MAIN(TstEditLayerModel)

@@ -5,7 +5,7 @@ add_executable(tst_qml_runner tst_qml_runner.cpp)
 set_target_properties(tst_qml_runner PROPERTIES AUTOMOC ON)
 target_link_libraries(tst_qml_runner PRIVATE
     augmap_core augmap_coreplugin augmap_ui augmap_uiplugin
-    Qt6::QuickTest Qt6::QuickControls2 augmap_warnings)
+    Qt6::QuickTest Qt6::QuickControls2 Qt6::Widgets augmap_warnings)
 
 set(AUGMAP_QML_TESTS
     tst_tile_grid.qml

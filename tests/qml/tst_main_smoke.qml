@@ -21,13 +21,13 @@ Item {
             const session = findChild(root.window.contentItem, "session") || root.window.session;
             const grid = root.window.grid;
             verify(session && grid);
-            session.speed = 0;
+            session.run.speed = 0;
             session.liveView = false;
             session.startScenario("lab");
-            tryVerify(() => session.hasLatest, 30000);
+            tryVerify(() => session.status.hasLatest, 30000);
             tryVerify(() => grid.hasMap, 5000);
-            tryVerify(() => session.mapUpdates >= 10, 30000);
-            session.paused = true;
+            tryVerify(() => session.status.mapUpdates >= 10, 30000);
+            session.run.paused = true;
 
             const acquire = findChild(root.window.header, "acquireButton");
             const send = findChild(root.window.header, "sendButton");
@@ -49,14 +49,14 @@ Item {
             compare(grid.editValueAt(p.c.x, p.c.y), 100);
             mouseClick(send);
             tryCompare(session, "acknowledgedRevision", session.editLayer.revision, 5000);
-            tryVerify(() => session.latestEditsRevision >= session.acknowledgedRevision && !session.viewIsLatest, 5000);
+            tryVerify(() => session.status.latestEditsRevision >= session.acknowledgedRevision && !session.viewIsLatest, 5000);
             mouseClick(acquire);
             tryVerify(() => grid.mergedValueAt(p.c.x, p.c.y) === 100, 5000);
             // The status bar follows the cursor.
             mouseMove(grid, p.x + 1, p.y);
             mouseMove(grid, p.x, p.y);
             const label = findChild(root.window.footer, "cursorLabel");
-            tryVerify(() => label.text.indexOf("(" + p.c.x + ", " + p.c.y + ")") >= 0, 3000, label.text);
+            tryVerify(() => label.text.indexOf("Cell " + p.c.x + ", " + p.c.y + " ") >= 0, 3000, label.text);
             root.window.close();
             root.window.destroy();
         }

@@ -1,5 +1,6 @@
 // Qt Quick Test runner for augmap's QML tests: adds the static modules and their import path.
 #include <QtQml/qqmlextensionplugin.h>
+#include <QApplication>
 #include <QQmlEngine>
 #include <QtQuickTest>
 
@@ -14,5 +15,11 @@ public slots:
     }
 };
 
-QUICK_TEST_MAIN_WITH_SETUP(augmap_qml, Setup)
+// A QApplication, not the QGuiApplication QUICK_TEST_MAIN would make: Main.qml's plots are Qt
+// Charts, which draw through Graphics View.
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    Setup setup;
+    return quick_test_main_with_setup(argc, argv, "augmap_qml", nullptr, &setup);
+}
 #include "tst_qml_runner.moc"

@@ -11,8 +11,8 @@ Item {
 
     SessionController {
         id: session
-        mapperName: "odometry"
-        speed: 0
+        run.mapperName: "odometry"
+        run.speed: 0
         liveView: false
     }
     MapToolBar {
@@ -52,8 +52,8 @@ Item {
 
         function test_sendDeliversExactlyTheEdits() {
             session.startScenario("lab");
-            tryVerify(() => session.mapUpdates >= 40, 30000);
-            session.paused = true;
+            tryVerify(() => session.status.mapUpdates >= 40, 30000);
+            session.run.paused = true;
             mouseClick(findChild(toolbar, "acquireButton"));
             tryVerify(() => grid.hasMap && session.viewIsLatest);
             grid.fitMap();
@@ -81,11 +81,11 @@ Item {
             compare(session.editLayer.pendingCount, 0);
             compare(send.text, "Send map");
             compare(send.width, sendWidth);
-            session.paused = false;
-            compare(play.text, "Pause");
+            session.run.paused = false;
+            verify(String(play.icon.source).indexOf("pause") >= 0, play.icon.source);
             compare(play.x, playX);
             compare(play.y, playY);
-            session.paused = true;
+            session.run.paused = true;
             tryCompare(session, "acknowledgedRevision", revision, 5000);
             for (const p of added) compare(session.sentEditAt(p.c.x, p.c.y), 100);
             for (const p of deleted) compare(session.sentEditAt(p.c.x, p.c.y), -100);
@@ -94,7 +94,7 @@ Item {
             compare(session.sentEditAt(untouched.c.x, untouched.c.y), 0);
 
             // The merger's next H holds them: acquire it.
-            tryVerify(() => session.latestEditsRevision >= session.acknowledgedRevision && !session.viewIsLatest, 5000);
+            tryVerify(() => session.status.latestEditsRevision >= session.acknowledgedRevision && !session.viewIsLatest, 5000);
             mouseClick(findChild(toolbar, "acquireButton"));
             tryVerify(() => session.viewIsLatest);
             for (const p of added) compare(grid.mergedValueAt(p.c.x, p.c.y), 100);

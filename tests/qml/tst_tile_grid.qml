@@ -10,8 +10,8 @@ Item {
 
     SessionController {
         id: session
-        mapperName: "odometry"
-        speed: 0
+        run.mapperName: "odometry"
+        run.speed: 0
     }
     TileGridItem {
         id: grid
@@ -40,8 +40,8 @@ Item {
 
         function initTestCase() {
             session.startScenario("lab");
-            tryVerify(() => session.mapUpdates >= 20, 30000, "the lab produced maps");
-            session.paused = true;
+            tryVerify(() => session.status.mapUpdates >= 20, 30000, "the lab produced maps");
+            session.run.paused = true;
             session.acquireMap();
             tryVerify(() => grid.hasMap);
             grid.fitMap();  // see the whole lab

@@ -12,8 +12,8 @@ Item {
 
     SessionController {
         id: session
-        mapperName: "odometry"
-        speed: 0
+        run.mapperName: "odometry"
+        run.speed: 0
     }
     MapToolBar {
         id: toolbar
@@ -36,8 +36,8 @@ Item {
 
         function initTestCase() {
             session.startScenario("lab");
-            tryVerify(() => grid.hasMap && session.mapUpdates >= 10, 30000);
-            session.paused = true;
+            tryVerify(() => grid.hasMap && session.status.mapUpdates >= 10, 30000);
+            session.run.paused = true;
         }
 
         function test_zoomButtons() {
@@ -164,9 +164,9 @@ Item {
             mouseMove(grid, 320, 300);
             const shown = grid.shownMapUpdates;
             verify(shown > 0);
-            session.paused = false;
-            tryVerify(() => session.mapUpdates >= shown + 3, 10000);
-            session.paused = true;
+            session.run.paused = false;
+            tryVerify(() => session.status.mapUpdates >= shown + 3, 10000);
+            session.run.paused = true;
             wait(20);
             compare(grid.shownMapUpdates, shown);
             mouseMove(grid, 340, 300);
