@@ -32,9 +32,14 @@ if(AUGMAP_BUILD_APP)
     endif()
 endif()
 
+# The licence: the Debian copyright file (machine-readable format) in the package's doc folder,
+# LICENSE beside it in the tarball.
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+
 set(CPACK_PACKAGE_NAME augmap)
 set(CPACK_PACKAGE_VENDOR "augmap developers")
-set(CPACK_PACKAGE_CONTACT "augmap developers <augmap@example.invalid>")
+set(CPACK_PACKAGE_CONTACT "augmap developers")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 # The extended description (the DEB's synopsis is CPACK_PACKAGE_DESCRIPTION_SUMMARY).
 set(CPACK_PACKAGE_DESCRIPTION "augmap shows the occupancy grid a robot builds from LIDAR, odometry and
@@ -57,8 +62,10 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # modules those import in turn (QtQuick.Window, QtQuick.Templates, QtQml.WorkerScript;
 # QtQuick.Dialogs' non-native FileDialog imports Qt.labs.folderlistmodel). The packaging
 # test checks that every system QML module the installed augmap reads belongs to one of these.
+# The plots import QtCharts (qml6-module-qtcharts); the toolbar's SVG icons need Qt's SVG
+# image plugin (libqt6svg6).
 if(AUGMAP_BUILD_APP)
     set(CPACK_DEBIAN_PACKAGE_DEPENDS
-        "qml6-module-qtquick, qml6-module-qtquick-controls, qml6-module-qtquick-layouts, qml6-module-qtquick-dialogs, qml6-module-qtquick-window, qml6-module-qtquick-templates, qml6-module-qtqml-workerscript, qml6-module-qt-labs-folderlistmodel")
+        "qml6-module-qtquick, qml6-module-qtquick-controls, qml6-module-qtquick-layouts, qml6-module-qtquick-dialogs, qml6-module-qtquick-window, qml6-module-qtquick-templates, qml6-module-qtqml-workerscript, qml6-module-qt-labs-folderlistmodel, qml6-module-qtcharts, libqt6svg6")
 endif()
 include(CPack)

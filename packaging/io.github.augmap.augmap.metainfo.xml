@@ -2,6 +2,7 @@
 <component type="desktop-application">
   <id>io.github.augmap.augmap</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>BSD-3-Clause</project_license>
   <name>augmap</name>
   <summary>Real-time human-in-the-loop augmented 2D mapping</summary>
   <description>
@@ -22,7 +23,6 @@
     </ul>
   </description>
   <launchable type="desktop-id">augmap.desktop</launchable>
-  <url type="homepage">https://example.invalid/augmap</url>
   <developer_name>augmap developers</developer_name>
   <categories>
     <category>Science</category>
