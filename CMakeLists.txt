@@ -25,6 +25,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Ceres 2.1 REQUIRED)  # the graph mapper's sparse optimiser (engine/slam/graph)
 
 add_subdirectory(engine)
 

@@ -273,13 +273,12 @@ void SessionController::setAutoSync(bool on) {
 }
 
 QString SessionController::mapperName() const {
-    return m_spec.mapper == SourceSpec::MapperKind::ParticleFilter ? QStringLiteral("rbpf")
-                                                                   : QStringLiteral("odometry");
+    return QString::fromStdString(mapperKindName(m_spec.mapper));
 }
 
 void SessionController::setMapperName(const QString& name) {
-    const auto k = name == QLatin1String("odometry") ? SourceSpec::MapperKind::Odometry
-                                                     : SourceSpec::MapperKind::ParticleFilter;
+    const auto k =
+        mapperKindFromName(name.toStdString()).value_or(SourceSpec::MapperKind::ParticleFilter);
     if (k == m_spec.mapper) return;
     m_spec.mapper = k;
     emit stateChanged();

@@ -7,6 +7,7 @@ PACKAGES=(
   build-essential cmake pkg-config ninja-build
   zlib1g-dev libeigen3-dev libopencv-dev
   nlohmann-json3-dev libyaml-cpp-dev
+  libceres-dev
   qt6-base-dev qt6-declarative-dev libgl-dev
   qml6-module-qtquick qml6-module-qtquick-controls qml6-module-qtquick-layouts
   qml6-module-qtquick-window qml6-module-qtquick-templates qml6-module-qtquick-dialogs

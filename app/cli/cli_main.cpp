@@ -16,7 +16,7 @@ constexpr const char* kUsage =
     "  augmap-cli merge --robot G.json --edits U.json --out-m M.json --out-h H.json\n"
     "      Table I on nav_msgs/OccupancyGrid messages in rosbridge JSON.\n"
     "  augmap-cli run (--scenario NAME|FILE | --log PATH) [--out DIR] [--particles N] [--seed S]\n"
-    "                 [--threads T] [--mapper rbpf|odometry] [--param NAME=VALUE]... [--quiet]\n"
+    "                 [--threads T] [--mapper rbpf|odometry|graph] [--param NAME=VALUE]... [--quiet]\n"
     "                 [--edits SCRIPT.json]\n"
     "      Maps a simulated scenario or a CARMEN log headless; writes DIR/map.yaml, map.pgm,\n"
     "      trajectory.txt, metrics.json, robot.png (G, the robot's map) and edited.png (the\n"

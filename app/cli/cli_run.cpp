@@ -20,6 +20,7 @@
 #include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
 #include "slam/gmapping_params.h"
+#include "slam/graph/graph_params.h"
 #include "sources/simulator_source.h"
 
 namespace augmap::cli {
@@ -127,7 +128,11 @@ bool editsInForce(const EditLayer& wanted, const EditLayer* held, const Occupanc
 }  // namespace
 
 int runParams() {
+    std::printf("rbpf (--mapper rbpf, the default):\n");
     for (const GMappingParamInfo& p : listGMappingParams())
+        std::printf("%-20s %-10g %s\n", p.name.c_str(), p.value, p.description.c_str());
+    std::printf("\ngraph (--mapper graph):\n");
+    for (const GraphParamInfo& p : listGraphParams())
         std::printf("%-20s %-10g %s\n", p.name.c_str(), p.value, p.description.c_str());
     return 0;
 }
@@ -151,13 +156,10 @@ int runRun(int argc, char** argv) {
     spec.seed = static_cast<std::uint64_t>(
         args.integer("seed", 1, 0, std::numeric_limits<long long>::max()));
     spec.threads = static_cast<int>(args.integer("threads", 0, 0, 256));
-    const std::string mapper = args.value("mapper").value_or("rbpf");
-    if (mapper == "rbpf")
-        spec.mapper = SourceSpec::MapperKind::ParticleFilter;
-    else if (mapper == "odometry")
-        spec.mapper = SourceSpec::MapperKind::Odometry;
-    else
-        throw UsageError("--mapper must be rbpf or odometry");
+    const std::optional<SourceSpec::MapperKind> mapper =
+        mapperKindFromName(args.value("mapper").value_or("rbpf"));
+    if (!mapper) throw UsageError("--mapper must be " + mapperKindNames());
+    spec.mapper = *mapper;
     for (const std::string& p : args.all("param")) {
         const auto eq = p.find('=');
         if (eq == std::string::npos) throw UsageError("--param takes NAME=VALUE, got '" + p + "'");
@@ -170,15 +172,10 @@ int runRun(int argc, char** argv) {
             throw UsageError("--param " + p + ": the value is not a number");
         }
     }
-    {
-        GMappingParams check;  // reject unknown names and bad values before starting
-        for (const auto& [name, value] : spec.mapper_params) {
-            try {
-                setGMappingParam(check, name, value);
-            } catch (const std::invalid_argument& e) {
-                throw UsageError(e.what());
-            }
-        }
+    try {
+        validateMapperParams(spec.mapper, spec.mapper_params);  // before starting
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
     }
     spec.scenario_dirs = defaultScenarioDirs(executableDir());
     const fs::path out_dir = args.value("out").value_or("augmap-out");

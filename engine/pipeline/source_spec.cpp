@@ -3,6 +3,7 @@
 #include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
 #include "sim/scenario.h"
+#include "slam/graph/graph_mapper.h"
 #include "slam/log_odds_mapper.h"
 #include "slam/rbpf_mapper.h"
 #include "sources/carmen_log_source.h"
@@ -24,11 +25,47 @@ std::vector<std::string> defaultScenarioDirs(const std::string& executable_dir) 
     return dirs;
 }
 
+namespace {
+constexpr std::pair<SourceSpec::MapperKind, const char*> kMapperNames[] = {
+    {SourceSpec::MapperKind::ParticleFilter, "rbpf"},
+    {SourceSpec::MapperKind::Odometry, "odometry"},
+    {SourceSpec::MapperKind::Graph, "graph"},
+};
+}  // namespace
+
+std::string mapperKindName(SourceSpec::MapperKind kind) {
+    for (const auto& [k, n] : kMapperNames)
+        if (k == kind) return n;
+    return "rbpf";
+}
+
+std::optional<SourceSpec::MapperKind> mapperKindFromName(std::string_view name) {
+    for (const auto& [k, n] : kMapperNames)
+        if (name == n) return k;
+    return std::nullopt;
+}
+
+std::string mapperKindNames() {
+    return "rbpf, odometry or graph";
+}
+
+void validateMapperParams(SourceSpec::MapperKind kind,
+                          const std::map<std::string, double>& params) {
+    GMappingParams g;
+    GraphParams p;
+    for (const auto& [name, value] : params) {
+        if (kind == SourceSpec::MapperKind::Graph)
+            setGraphParam(p, name, value);
+        else
+            setGMappingParam(g, name, value);
+    }
+}
+
 nlohmann::json sourceSpecToJson(const SourceSpec& spec) {
     return {{"kind", spec.kind == SourceSpec::Kind::Scenario ? "scenario" : "carmen_log"},
             {"location", spec.location},
             {"seed", spec.seed},
-            {"mapper", spec.mapper == SourceSpec::MapperKind::ParticleFilter ? "rbpf" : "odometry"},
+            {"mapper", mapperKindName(spec.mapper)},
             {"particles", spec.particles},
             {"threads", spec.threads},
             {"params", spec.mapper_params}};
@@ -44,17 +81,16 @@ void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec) {
         const std::string kind = field("kind").get<std::string>();
         if (kind != "scenario" && kind != "carmen_log")
             throw std::invalid_argument("source.kind must be scenario or carmen_log");
-        const std::string mapper = field("mapper").get<std::string>();
-        if (mapper != "rbpf" && mapper != "odometry")
-            throw std::invalid_argument("source.mapper must be rbpf or odometry");
+        const std::optional<SourceSpec::MapperKind> mapper =
+            mapperKindFromName(field("mapper").get<std::string>());
+        if (!mapper) throw std::invalid_argument("source.mapper must be " + mapperKindNames());
         const int particles = field("particles").get<int>();
         if (particles < 1 || particles > 10000)
             throw std::invalid_argument("source.particles out of range");
         spec.kind = kind == "scenario" ? SourceSpec::Kind::Scenario : SourceSpec::Kind::CarmenLog;
         spec.location = field("location").get<std::string>();
         spec.seed = field("seed").get<std::uint64_t>();
-        spec.mapper = mapper == "rbpf" ? SourceSpec::MapperKind::ParticleFilter
-                                       : SourceSpec::MapperKind::Odometry;
+        spec.mapper = *mapper;
         spec.particles = particles;
         spec.threads = j.value("threads", 0);
         spec.mapper_params = j.value("params", std::map<std::string, double>{});
@@ -74,6 +110,10 @@ std::unique_ptr<MappingPipeline> makePipeline(const SourceSpec& spec) {
     std::unique_ptr<Mapper> mapper;
     if (spec.mapper == SourceSpec::MapperKind::Odometry) {
         mapper = std::make_unique<LogOddsMapper>();
+    } else if (spec.mapper == SourceSpec::MapperKind::Graph) {
+        GraphParams params;
+        for (const auto& [name, value] : spec.mapper_params) setGraphParam(params, name, value);
+        mapper = makeGraphMapper(params);
     } else {
         GMappingParams params;
         params.particles = spec.particles;

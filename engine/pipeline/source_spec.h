@@ -3,7 +3,9 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -25,7 +27,7 @@ class MappingPipeline;
 // What the worker should map: a simulated scenario or a recorded log, and with which mapper.
 struct SourceSpec {
     enum class Kind { Scenario, CarmenLog };
-    enum class MapperKind { ParticleFilter, Odometry };
+    enum class MapperKind { ParticleFilter, Odometry, Graph };
     Kind kind = Kind::Scenario;
     std::string location = "lab";  // scenario name / path, or log path
     std::uint64_t seed = 1;
@@ -39,6 +41,16 @@ struct SourceSpec {
 };
 
 using SourceSpecPtr = std::shared_ptr<const SourceSpec>;
+
+// The one place mapper kinds meet their names: "rbpf", "odometry", "graph".
+std::string mapperKindName(SourceSpec::MapperKind kind);
+// The kind named `name`, or nullopt for an unknown name.
+std::optional<SourceSpec::MapperKind> mapperKindFromName(std::string_view name);
+// "rbpf, odometry or graph" (for messages).
+std::string mapperKindNames();
+// Checks `params` against the parameter set of mapper `kind`; throws std::invalid_argument
+// naming the bad parameter.
+void validateMapperParams(SourceSpec::MapperKind kind, const std::map<std::string, double>& params);
 
 // Scenario folders: next to the executable (installed layout), the configured install folder and
 // the source tree's (developer builds); existing folders only.

@@ -9,3 +9,11 @@ target_sources(augmap_engine PRIVATE
     thread_pool.h thread_pool.cpp
     rbpf_random.h
     rbpf_mapper.h rbpf_mapper.cpp)
+target_sources(augmap_engine PRIVATE
+    graph/graph_params.h graph/graph_params.cpp
+    graph/likelihood_field.h graph/likelihood_field.cpp
+    graph/correlative_matcher.h graph/correlative_matcher.cpp
+    graph/pose_graph.h graph/pose_graph.cpp
+    graph/graph_map.h graph/graph_map.cpp
+    graph/graph_mapper.h graph/graph_mapper.cpp)
+target_link_libraries(augmap_engine PRIVATE Ceres::ceres)

@@ -27,9 +27,8 @@ int main(int argc, char** argv) {
     if (QFileInfo::exists(QString::fromStdString(spec->location)) &&
         !spec->location.ends_with(".json"))
         spec->kind = SourceSpec::Kind::CarmenLog;
-    spec->mapper = argc > 2 && std::string(argv[2]) == "odometry"
-                       ? SourceSpec::MapperKind::Odometry
-                       : SourceSpec::MapperKind::ParticleFilter;
+    spec->mapper = mapperKindFromName(argc > 2 ? argv[2] : "rbpf")
+                       .value_or(SourceSpec::MapperKind::ParticleFilter);
     spec->scenario_dirs = defaultScenarioDirs(QCoreApplication::applicationDirPath().toStdString());
 
     QThread thread;
@@ -75,9 +74,8 @@ int main(int argc, char** argv) {
     const double total_full = std::accumulate(full.begin(), full.end(), 0.0);
     const double total_carried = std::accumulate(carried.begin(), carried.end(), 0.0);
     std::printf("%s, %s mapper: %zu snapshots in %.1f s, final map %d x %d cells (%d tiles)\n",
-                spec->location.c_str(),
-                spec->mapper == SourceSpec::MapperKind::ParticleFilter ? "rbpf" : "odometry",
-                snapshots, static_cast<double>(clock.elapsed()) * 1e-3, prev->merged->width(),
+                spec->location.c_str(), mapperKindName(spec->mapper).c_str(), snapshots,
+                static_cast<double>(clock.elapsed()) * 1e-3, prev->merged->width(),
                 prev->merged->height(), prev->merged->tilesX() * prev->merged->tilesY());
     std::printf("G reused whole: %zu of %zu snapshots\n", same_g, carried.size());
     std::printf(
