@@ -17,3 +17,7 @@ if(AUGMAP_BUILD_APP)
     add_executable(bench_snapshots bench_snapshots.cpp)
     target_link_libraries(bench_snapshots PRIVATE augmap_core augmap_warnings)
 endif()
+
+add_executable(bench_graph bench_graph.cpp)
+target_link_libraries(bench_graph PRIVATE augmap_engine augmap_warnings)
+target_compile_definitions(bench_graph PRIVATE AUGMAP_SHARED_DATA="${AUGMAP_SHARED_DATA}")

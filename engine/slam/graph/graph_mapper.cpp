@@ -137,15 +137,22 @@ bool GraphMapper::addScan(const LaserScan& scan) {
     const std::size_t first = last + 1 >= static_cast<std::size_t>(m_params.local_nodes)
                                   ? last + 1 - static_cast<std::size_t>(m_params.local_nodes)
                                   : 0;
-    const double range = m_params.match_range + m_params.local_window;
+    const double range = m_params.match_range + m_params.local_window * m_params.wide_factor;
     std::vector<Point2> ref = worldPoints(first, last, last + 1, predicted, range);
     addForcedPoints(ref, predicted, range);
-    LikelihoodField field(m_params.resolution, m_params.field_sigma, ref,
-                          m_params.local_window + 0.5);
-    field.buildLevels(levelsFor(m_params.local_window, m_params.resolution));
-    const CorrelativeResult r =
+    const double wide = m_params.local_window * m_params.wide_factor;
+    LikelihoodField field(m_params.resolution, m_params.field_sigma, ref, wide + 0.5);
+    field.buildLevels(levelsFor(wide, m_params.resolution));
+    CorrelativeResult r =
         matchCorrelative(field, ns.match, predicted, {m_params.local_window, m_params.local_angle},
                          m_params.local_min_score);
+    if (!r.found || r.score < m_params.local_retry_score) {
+        const CorrelativeResult w =
+            matchCorrelative(field, ns.match, predicted,
+                             {wide, std::min(3.1, m_params.local_angle * m_params.wide_factor)},
+                             std::max(m_params.local_min_score, r.score));
+        if (w.found && w.score > r.score) r = w;
+    }
     GraphEdge e;
     e.from = last;
     Pose2D pose = predicted;

@@ -19,6 +19,8 @@ struct GraphParams {
     double local_window = 0.4;         // local search: translation half-width, metres
     double local_angle = 0.25;         // local search: rotation half-width, radians
     double local_min_score = 0.35;     // below: the match is not trusted, odometry is used
+    double local_retry_score = 0.5;    // below: searched again in a window wide_factor as wide
+    double wide_factor = 3.0;          // (odometry that slipped or turned badly)
     double loop_min_path = 10.0;       // a node is a loop candidate this many metres of path back
     double loop_radius = 4.0;          // candidates lie this close to the current estimate, metres
     int loop_nodes = 10;               // nodes each side of the candidate forming the loop map
