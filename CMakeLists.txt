@@ -24,6 +24,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Ceres 2.1 REQUIRED)  # the graph mapper's sparse optimiser (engine/slam/graph)
 
 # The native ROS 1 link (ros1/): on when Debian's ROS 1 packages are found.
 find_package(PkgConfig QUIET)

@@ -90,13 +90,12 @@ void RunControl::setSpeed(double s) {
 }
 
 QString RunControl::mapperName() const {
-    return m_mapper == SourceSpec::MapperKind::ParticleFilter ? QStringLiteral("rbpf")
-                                                              : QStringLiteral("odometry");
+    return QString::fromStdString(mapperKindName(m_mapper));
 }
 
 void RunControl::setMapperName(const QString& name) {
-    const auto k = name == QLatin1String("odometry") ? SourceSpec::MapperKind::Odometry
-                                                     : SourceSpec::MapperKind::ParticleFilter;
+    const auto k =
+        mapperKindFromName(name.toStdString()).value_or(SourceSpec::MapperKind::ParticleFilter);
     if (k == m_mapper) return;
     m_mapper = k;
     emit stateChanged();

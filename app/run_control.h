@@ -24,7 +24,7 @@ class RunControl : public QObject {
     // Playback speed relative to sensor time; 0 is as fast as possible.
     Q_PROPERTY(double speed READ speed WRITE setSpeed NOTIFY stateChanged)
     Q_PROPERTY(QString sourceName READ sourceName NOTIFY stateChanged)
-    // "rbpf" or "odometry": the mapper of the next run.
+    // "rbpf", "odometry" or "graph": the mapper of the next run.
     Q_PROPERTY(QString mapperName READ mapperName WRITE setMapperName NOTIFY stateChanged)
 
 public:

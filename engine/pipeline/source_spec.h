@@ -4,7 +4,9 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -29,7 +31,7 @@ struct SourceSpec {
     // Ros1: a live robot through the native ROS 1 link (location = master URI, empty for
     // ROS_MASTER_URI; link_options = topic names); built by the factory the link registers.
     enum class Kind { Scenario, CarmenLog, Ros1 };
-    enum class MapperKind { ParticleFilter, Odometry };
+    enum class MapperKind { ParticleFilter, Odometry, Graph };
     Kind kind = Kind::Scenario;
     std::string location = "lab";  // scenario name / path, or log path
     std::uint64_t seed = 1;
@@ -44,6 +46,16 @@ struct SourceSpec {
 };
 
 using SourceSpecPtr = std::shared_ptr<const SourceSpec>;
+
+// The one place mapper kinds meet their names: "rbpf", "odometry", "graph".
+std::string mapperKindName(SourceSpec::MapperKind kind);
+// The kind named `name`, or nullopt for an unknown name.
+std::optional<SourceSpec::MapperKind> mapperKindFromName(std::string_view name);
+// "rbpf, odometry or graph" (for messages).
+std::string mapperKindNames();
+// Checks `params` against the parameter set of mapper `kind`; throws std::invalid_argument
+// naming the bad parameter.
+void validateMapperParams(SourceSpec::MapperKind kind, const std::map<std::string, double>& params);
 
 // Scenario folders: next to the executable (installed layout), the configured install folder and
 // the source tree's (developer builds); existing folders only.
