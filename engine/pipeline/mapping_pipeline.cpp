@@ -107,7 +107,7 @@ void MappingPipeline::installPrior() {
     known.reserve(m.m.data().size());
     for (std::size_t i = 0; i < m.m.data().size(); ++i)
         if (m.m.data()[i] >= 0) known.push_back(i);
-    m_mapper->mapOver(m.m, known);
+    m_mapper->loadPrior(m.m, known);
     m_maps_touched = true;
     m_resume.reset();
 }
@@ -129,7 +129,8 @@ MapUpdate MappingPipeline::publish() {
         MergeResult mr = m_merger.merge(*m_g);
         // M goes back into the mapper when U changed or scans were integrated since it last did
         // (they may have worn the forced cells down).
-        if (!mr.edited.empty() && (m_edits_changed || integrated != m_mapover_updates)) {
+        // An emptied U goes back too: the mapper drops the edits it held.
+        if (m_edits_changed || (!mr.edited.empty() && integrated != m_mapover_updates)) {
             m_mapper->mapOver(mr.m, mr.edited);
             m_mapover_updates = integrated;
             m_maps_touched = true;

@@ -38,6 +38,11 @@ public:
     // Maps on over M: the cells at `edited` (indices in m's geometry) take m's value in every
     // hypothesis's map, so later scan matching and updates start from the corrected map.
     virtual void mapOver(const OccupancyGrid& m, std::span<const std::size_t> edited) = 0;
+    // Maps on over a saved map (resuming a session): the cells at `cells` enter every
+    // hypothesis's map as observations that later scans may overturn. Defaults to mapOver.
+    virtual void loadPrior(const OccupancyGrid& m, std::span<const std::size_t> cells) {
+        mapOver(m, cells);
+    }
     // Pose correction by the operator: re-seeds the estimate at `pose` (map frame).
     virtual void resetPose(const Pose2D& pose) = 0;
     virtual MapperHealth health() const { return {}; }

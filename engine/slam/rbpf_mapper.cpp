@@ -43,7 +43,21 @@ TileRect tilesOfExtent(const GMappingParams& p) {
     return {tileOf(c(p.xmin)), tileOf(c(p.ymin)), tileOf(c(p.xmax)) + 1, tileOf(c(p.ymax)) + 1};
 }
 
-constexpr std::uint16_t kEditVisits = 10;  // strength of an operator edit in a particle map
+constexpr std::uint16_t kEditVisits = 10;  // strength of a saved map's cell in a particle map
+
+// Keys of world tiles and world cells in hash maps.
+std::int64_t tileKey(int tx, int ty) {
+    return (static_cast<std::int64_t>(tx) << 32) ^ static_cast<std::uint32_t>(ty);
+}
+std::int64_t cellKey(int cx, int cy) {
+    return (static_cast<std::int64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
+}
+int keyX(std::int64_t k) {
+    return static_cast<int>(k >> 32);
+}
+int keyY(std::int64_t k) {
+    return static_cast<int>(static_cast<std::int32_t>(k & 0xFFFFFFFF));
+}
 
 }  // namespace
 
@@ -92,6 +106,22 @@ bool RbpfMapper::imuRotation(double t0, double t1, double* dtheta) {
     // Keep the last reading at or before t1 and everything after it.
     while (m_imu.size() >= 2 && m_imu[1].stamp <= t1) m_imu.pop_front();
     return ok;
+}
+
+double RbpfMapper::fuseYaw(double gyro, double odometry, double dt) {
+    // The gyro gives the short-term yaw (it sees a wheel slip the encoders miss); its drift, a
+    // slowly varying bias, is learnt where the odometry is trusted: the encoders report
+    // (almost) no turn and the two agree, so the difference is the gyro's own.
+    constexpr double kStillRate = 0.05;  // rad/s: the odometry says the robot is not turning
+    constexpr double kSlipGate = 0.02;   // rad per step: larger disagreements are slips
+    constexpr double kBiasTime = 10.0;   // s: time constant of the bias estimate
+    const double corrected = normalizeAngle(gyro - m_gyro_bias * dt);
+    if (dt > 0.0 && std::abs(odometry) <= kStillRate * dt &&
+        std::abs(normalizeAngle(corrected - odometry)) < kSlipGate) {
+        const double a = std::min(1.0, dt / kBiasTime);
+        m_gyro_bias += a * (normalizeAngle(gyro - odometry) / dt - m_gyro_bias);
+    }
+    return corrected;
 }
 
 void RbpfMapper::growMaps(const TileRect& r) {
@@ -199,7 +229,10 @@ bool RbpfMapper::addScan(const LaserScan& scan) {
     Pose2D delta = m_last_odom.between(scan.odom);
     if (m_opts.use_imu) {
         double dtheta = 0.0;
-        if (imuRotation(m_last_stamp, scan.stamp, &dtheta)) delta.theta = dtheta;
+        if (imuRotation(m_last_stamp, scan.stamp, &dtheta))
+            delta.theta = m_opts.fuse_odometry
+                              ? fuseYaw(dtheta, delta.theta, scan.stamp - m_last_stamp)
+                              : dtheta;
     }
     m_last_odom = scan.odom;
     m_fused_odom = m_fused_odom.compose(delta);
@@ -386,73 +419,121 @@ OccupancyGrid RbpfMapper::render(const SharedTileMap* mp) const {
             }
         }
     }
+    // The operator's edits over the laser's counts.
+    const int cx0 = r.x0 * T, cy0 = r.y0 * T;
+    for (const auto& [key, occupied] : m_forced) {
+        const int cx = keyX(key) - cx0, cy = keyY(key) - cy0;
+        if (cx < 0 || cy < 0 || cx >= info.width || cy >= info.height) continue;
+        d[static_cast<std::size_t>(cy) * static_cast<std::size_t>(info.width) +
+          static_cast<std::size_t>(cx)] = occupied ? std::int8_t{100} : std::int8_t{0};
+    }
     return g;
 }
 
-void RbpfMapper::mapOver(const OccupancyGrid& m, std::span<const std::size_t> edited) {
-    if (m_particles.empty() || edited.empty()) return;
+RbpfMapper::TileEdits RbpfMapper::groupByTile(const OccupancyGrid& m,
+                                              std::span<const std::size_t> cells) const {
     const GridInfo& mi = m.info();
     const double res = m_params.delta;
-    struct Edit {
-        int local;
-        bool occupied;
-    };
-    // Group the edits by world tile.
-    std::unordered_map<std::int64_t, std::vector<Edit>> by_tile;
-    TileRect bounds;
-    for (std::size_t idx : edited) {
+    TileEdits by_tile;
+    for (std::size_t idx : cells) {
         if (idx >= m.data().size()) continue;
         const std::int8_t v = m.data()[idx];
         if (v < 0) continue;  // unknown: the particles keep what they have
         const CellIndex mc = mi.cellAt(idx);
         const int cx = static_cast<int>(std::floor(mi.cellCenterX(mc.x) / res));
         const int cy = static_cast<int>(std::floor(mi.cellCenterY(mc.y) / res));
-        const int tx = tileOf(cx), ty = tileOf(cy);
-        const std::int64_t key =
-            (static_cast<std::int64_t>(tx) << 32) ^ static_cast<std::uint32_t>(ty);
-        by_tile[key].push_back(
+        by_tile[tileKey(tileOf(cx), tileOf(cy))].push_back(
             {((cy & kMapTileMask) << kMapTileBits) | (cx & kMapTileMask), v >= kOccupiedThreshold});
-        bounds = bounds.united({tx, ty, tx + 1, ty + 1});
     }
-    if (by_tile.empty()) return;
+    return by_tile;
+}
+
+void RbpfMapper::growOver(const TileEdits& edits) {
+    TileRect bounds;
+    for (const auto& [key, cells] : edits)
+        bounds = bounds.united({keyX(key), keyY(key), keyX(key) + 1, keyY(key) + 1});
+    if (bounds.empty()) return;
     growMaps(bounds);
     m_observed = m_observed.united(bounds);
-    const double thr = m_params.occ_thresh;
-    auto satisfied = [&](const MapTile* t, const std::vector<Edit>& edits) {
-        if (!t) return false;
-        for (const Edit& e : edits) {
-            const MapCell& c = t->cells[static_cast<std::size_t>(e.local)];
-            if (e.occupied ? !(c.visits > 0 && c.fullness() >= thr)
-                           : !(c.visits > 0 && 10 * static_cast<int>(c.n) < c.visits))
-                return false;
-        }
-        return true;
-    };
-    for (const auto& [key, edits] : by_tile) {
-        const int tx = static_cast<int>(key >> 32);
-        const int ty = static_cast<int>(static_cast<std::int32_t>(key & 0xFFFFFFFF));
-        // One edited copy per distinct tile, so particles that shared a tile still share it.
-        std::unordered_map<const MapTile*, std::shared_ptr<MapTile>> edited_copy;
+}
+
+template <class Needed, class Write>
+void RbpfMapper::writeParticleCells(const TileEdits& edits, Needed needed, Write write) {
+    for (const auto& [key, cells] : edits) {
+        // One written copy per distinct tile, so particles that shared a tile still share it.
+        std::unordered_map<const MapTile*, std::shared_ptr<MapTile>> written;
         for (Particle& p : m_particles) {
-            const std::size_t slot = p.map.slot(tx, ty);
+            const std::size_t slot = p.map.slot(keyX(key), keyY(key));
             const std::shared_ptr<MapTile>& cur = p.map.tiles()[slot];
-            auto it = edited_copy.find(cur.get());
-            if (it == edited_copy.end()) {
+            auto it = written.find(cur.get());
+            if (it == written.end()) {
                 std::shared_ptr<MapTile> next = cur;
-                if (!satisfied(cur.get(), edits)) {
+                if (needed(cur.get(), cells)) {
                     next = cur ? std::make_shared<MapTile>(*cur) : std::make_shared<MapTile>();
-                    for (const Edit& e : edits) {
-                        MapCell& c = next->cells[static_cast<std::size_t>(e.local)];
-                        c.visits = kEditVisits;
-                        c.n = e.occupied ? kEditVisits : 0;
-                        c.mx = c.my = 0.0f;
-                    }
+                    for (const CellEdit& e : cells)
+                        write(next->cells[static_cast<std::size_t>(e.local)], e.occupied);
                 }
-                it = edited_copy.emplace(cur.get(), std::move(next)).first;
+                it = written.emplace(cur.get(), std::move(next)).first;
             }
             if (it->second != cur) p.map.replaceTile(slot, it->second);
         }
     }
+}
+
+void RbpfMapper::mapOver(const OccupancyGrid& m, std::span<const std::size_t> edited) {
+    if (m_particles.empty()) return;
+    const TileEdits by_tile = groupByTile(m, edited);
+    std::unordered_map<std::int64_t, bool> forced;
+    forced.reserve(edited.size());
+    // What the laser saw in a cell newly forced free is forgotten, in every particle; cells
+    // already forced free keep what the laser has seen there since.
+    TileEdits cleared;
+    for (const auto& [key, cells] : by_tile) {
+        for (const CellEdit& e : cells) {
+            const int cx = (keyX(key) << kMapTileBits) | (e.local & kMapTileMask);
+            const int cy = (keyY(key) << kMapTileBits) | (e.local >> kMapTileBits);
+            const std::int64_t ck = cellKey(cx, cy);
+            forced[ck] = e.occupied;
+            if (e.occupied) continue;
+            const auto was = m_forced.find(ck);
+            if (was == m_forced.end() || was->second) cleared[key].push_back(e);
+        }
+    }
+    m_forced = std::move(forced);
+    growOver(by_tile);
+    writeParticleCells(
+        cleared,
+        [](const MapTile* t, const std::vector<CellEdit>& cells) {
+            if (!t) return false;
+            for (const CellEdit& e : cells)
+                if (t->cells[static_cast<std::size_t>(e.local)].known()) return true;
+            return false;
+        },
+        [](MapCell& c, bool) { c = MapCell{}; });
+}
+
+void RbpfMapper::loadPrior(const OccupancyGrid& m, std::span<const std::size_t> cells) {
+    if (m_particles.empty()) return;
+    const double thr = m_params.occ_thresh;
+    const TileEdits by_tile = groupByTile(m, cells);
+    growOver(by_tile);
+    writeParticleCells(
+        by_tile,
+        [thr](const MapTile* t, const std::vector<CellEdit>& edits) {
+            if (!t) return true;
+            for (const CellEdit& e : edits) {
+                const MapCell& c = t->cells[static_cast<std::size_t>(e.local)];
+                if (e.occupied ? !(c.visits > 0 && c.fullness() >= thr)
+                               : !(c.visits > 0 && 10 * static_cast<int>(c.n) < c.visits))
+                    return true;
+            }
+            return false;
+        },
+        [](MapCell& c, bool occupied) {
+            c.visits = kEditVisits;
+            c.n = occupied ? kEditVisits : 0;
+            c.mx = c.my = 0.0f;
+        });
 }
 
 void RbpfMapper::resetPose(const Pose2D& pose) {

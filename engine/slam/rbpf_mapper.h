@@ -4,6 +4,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "slam/gmapping_params.h"
@@ -19,7 +20,11 @@ namespace augmap {
 struct RbpfOptions {
     std::uint64_t seed = 0;  // same seed, same input -> same result (whatever the thread count)
     int threads = 0;         // worker threads; 0 = std::thread::hardware_concurrency()
-    bool use_imu = true;     // IMU yaw rate replaces the odometry rotation when it covers a step
+    bool use_imu = true;     // use the IMU yaw rate for the rotation of a step it covers
+    // With use_imu: true fuses the two (the gyro's yaw, its bias tracked against the odometry
+    // while the odometry says the robot is not turning and agrees with the gyro); false lets
+    // the raw gyro replace the odometry rotation.
+    bool fuse_odometry = true;
 };
 
 // One pose of a particle's path. Paths are a tree: particles share their common past.
@@ -53,7 +58,14 @@ public:
     Pose2D pose() const override;
     std::vector<TimedPose> trajectory() const override;
     OccupancyGrid map() const override;
+    // The operator's edits (the latest call's cells replace the earlier ones) shape map() and
+    // every particle's rendered map, but never the scan match: forced cells keep the laser's
+    // own counts underneath, and a cell newly forced free forgets what the laser saw there
+    // before (a ghost, a wall the operator judged wrong), so only later observations count.
     void mapOver(const OccupancyGrid& m, std::span<const std::size_t> edited) override;
+    // A saved map's cells enter every particle's map as observations (later scans may
+    // overturn them), so a resumed run matches against them.
+    void loadPrior(const OccupancyGrid& m, std::span<const std::size_t> cells) override;
     void resetPose(const Pose2D& pose) override;
     MapperHealth health() const override;
 
@@ -85,12 +97,28 @@ private:
         std::shared_ptr<const TrajectoryNode> node;
     };
 
+    // Cells of m at `cells` in the world cell lattice, grouped by world tile: local index and
+    // whether m shows the cell occupied (unknown cells are left out).
+    struct CellEdit {
+        int local;
+        bool occupied;
+    };
+    using TileEdits = std::unordered_map<std::int64_t, std::vector<CellEdit>>;
+    TileEdits groupByTile(const OccupancyGrid& m, std::span<const std::size_t> cells) const;
+    // Grows every particle's map (and map()'s extent) over the tiles of `edits`.
+    void growOver(const TileEdits& edits);
+    // Applies `write` to the cells of `edits` in every particle's map; `needed` says whether a
+    // tile needs it. Particles that shared a tile still share the one written copy.
+    template <class Needed, class Write>
+    void writeParticleCells(const TileEdits& edits, Needed needed, Write write);
     OccupancyGrid render(const SharedTileMap* m) const;
     void initialize(const LaserScan& scan, const PreparedScan& ps);
     void improvePose(Particle& p, const PreparedScan& ps, RbpfRng& rng) const;
     void growMaps(const TileRect& r);
     void appendNodes(double stamp, bool matched);
     bool imuRotation(double t0, double t1, double* dtheta);
+    // Fused rotation of a step of dt seconds from the gyro's and the odometry's rotations.
+    double fuseYaw(double gyro, double odometry, double dt);
 
     GMappingParams m_params;
     RbpfOptions m_opts;
@@ -114,6 +142,9 @@ private:
     double m_moved = 0.0, m_turned = 0.0;
     TileRect m_observed;  // tiles any registered scan touched: the extent of map()
     std::deque<Imu> m_imu;
+    double m_gyro_bias = 0.0;  // rad/s, learnt against the odometry (fuseYaw)
+    // The operator's edits in force, by world cell key (cellKey): true = forced occupied.
+    std::unordered_map<std::int64_t, bool> m_forced;
 };
 
 // The RBPF mapper behind the Mapper interface; throws std::invalid_argument on bad parameters.

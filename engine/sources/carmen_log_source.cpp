@@ -151,7 +151,7 @@ void CarmenLogSource::parseLine(const std::string& line) {
             beamGeometry(n, m_opts, &s.angle_min, &s.angle_increment);
             s.range_max = static_cast<float>(m_opts.max_range);
             s.laser_offset = m_opts.laser_offset;
-            m_queue.push_back({std::move(s), false});
+            queueScan(std::move(s), false);
             return;
         }
         const bool robot = tag == "ROBOTLASER1";
@@ -197,11 +197,18 @@ void CarmenLogSource::parseLine(const std::string& line) {
             s.laser_offset = m_opts.laser_offset;
         }
         s.stamp = f.number(p, "timestamp");
-        m_queue.push_back({std::move(s), needs_pose});
+        queueScan(std::move(s), needs_pose);
         resolvePending(false);
     } catch (const ParseError& e) {
         warn(e.message);
     }
+}
+
+void CarmenLogSource::queueScan(LaserScan s, bool needs_pose) {
+    if (m_opts.detect_no_return && m_no_return.observe(s.ranges, s.range_max))
+        m_warnings.push_back(m_basename + ":" + std::to_string(m_line_no) + ": " +
+                             m_no_return.description());  // a warning, not a skipped line
+    m_queue.push_back({std::move(s), needs_pose});
 }
 
 Pose2D CarmenLogSource::odomAt(double stamp, bool at_end, bool* ok) const {
@@ -246,9 +253,14 @@ void CarmenLogSource::resolvePending(bool at_end) {
 std::optional<SensorReading> CarmenLogSource::next() {
     std::string line;
     for (;;) {
-        if (!m_queue.empty() && !m_queue.front().needs_pose) {
+        // Scans wait for the no-return verdict (read ahead until enough scans were seen).
+        const bool held = m_opts.detect_no_return && !m_no_return.settled() && !m_eof &&
+                          !m_queue.empty() &&
+                          std::holds_alternative<LaserScan>(m_queue.front().reading);
+        if (!m_queue.empty() && !m_queue.front().needs_pose && !held) {
             SensorReading r = std::move(m_queue.front().reading);
             m_queue.pop_front();
+            if (auto* s = std::get_if<LaserScan>(&r)) m_no_return.apply(s->ranges, s->range_max);
             return r;
         }
         if (m_eof) {

@@ -9,6 +9,7 @@
 
 #include "core/pose2d.h"
 #include "core/sensor_types.h"
+#include "sources/no_return_detector.h"
 #include "sources/sensor_source.h"
 
 namespace augmap {
@@ -24,6 +25,9 @@ struct CarmenOptions {
     Pose2D laser_offset;                       // laser pose on the base when the line carries none
     bool emit_odometry = true;                 // also yield ODOM lines as Odometry readings
     std::size_t max_warnings = 1000;           // warnings kept (skippedLines() counts them all)
+    // Finds a fixed "no return" range below the cut (NoReturnDetector) and reads it as no
+    // return, with a warning naming the value. Scans are held back until the first verdict.
+    bool detect_no_return = true;
 };
 
 // A CARMEN log (plain or gzip) as a SensorSource: FLASER, ROBOTLASER1 and RAWLASER1..4 become
@@ -54,6 +58,7 @@ private:
     bool readLine(std::string& line);
     void parseLine(const std::string& line);
     void warn(const std::string& what);
+    void queueScan(LaserScan s, bool needs_pose);
     void resolvePending(bool at_end);
     Pose2D odomAt(double stamp, bool at_end, bool* ok) const;
 
@@ -67,6 +72,7 @@ private:
     std::vector<std::string> m_warnings;
     std::deque<Pending> m_queue;
     std::deque<Odometry> m_odom_history;  // recent ODOM readings for interpolation
+    NoReturnDetector m_no_return;
 };
 
 // Opens a CARMEN log as a SensorSource; throws std::runtime_error naming the file on failure.

@@ -13,6 +13,16 @@ target_include_directories(tst_map_yaml SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 augmap_add_test(tst_session LABEL engine SOURCES tst_session.cpp LIBS augmap_engine)
 augmap_add_test(tst_session_journal LABEL engine SOURCES tst_session_journal.cpp LIBS augmap_engine)
 augmap_add_test(tst_rbpf_mapper LABEL engine SOURCES tst_rbpf_mapper.cpp LIBS augmap_engine)
+# The edited lab runs: lab-glass-skew by default, all five scenarios under the bench label.
+add_executable(tst_rbpf_edits tst_rbpf_edits.cpp)
+target_link_libraries(tst_rbpf_edits PRIVATE augmap_warnings augmap_test_support Qt6::Test augmap_engine)
+set_target_properties(tst_rbpf_edits PROPERTIES AUTOMOC ON)
+add_test(NAME tst_rbpf_edits COMMAND tst_rbpf_edits forcedFreeWallDoesNotMisleadTheMatch)
+set_tests_properties(tst_rbpf_edits PROPERTIES LABELS engine TIMEOUT 180
+    ENVIRONMENT "${AUGMAP_TEST_ENV}")
+add_test(NAME tst_rbpf_edits_all COMMAND tst_rbpf_edits editsNeverWorsenLocalisation)
+set_tests_properties(tst_rbpf_edits_all PROPERTIES LABELS bench TIMEOUT 900
+    ENVIRONMENT "${AUGMAP_TEST_ENV}")
 augmap_add_test(tst_pipeline LABEL engine SOURCES tst_pipeline.cpp LIBS augmap_engine)
 augmap_add_test(tst_live_source LABEL engine SOURCES tst_live_source.cpp LIBS augmap_engine)
 augmap_add_test(tst_map_accuracy LABEL engine SOURCES tst_map_accuracy.cpp LIBS augmap_engine)

@@ -199,6 +199,73 @@ private slots:
         QCOMPARE(scans, std::size_t(1988));
         QCOMPARE(src.skippedLines(), std::size_t(0));
     }
+    void fixedNoReturnValueIsDetected() {
+        // A laser that logs "no return" as 50 m, below the 80 m cut: a room of 2-9 m ranges
+        // (centimetres, as CARMEN logs print them) with a third of the beams at 50.00.
+        TempDir d;
+        std::string text;
+        const int scans = 150;
+        for (int k = 0; k < scans; ++k) {
+            text += "FLASER 180";
+            for (int i = 0; i < 180; ++i) {
+                const bool none = (i + k) % 3 == 0;
+                const double r = none ? 50.0 : 2.0 + 7.0 * std::abs(std::sin(0.037 * i + 0.01 * k));
+                char buf[32];
+                std::snprintf(buf, sizeof buf, " %.2f", r);
+                text += buf;
+            }
+            text += " 0 0 0 0 0 0 " + std::to_string(100.0 + 0.1 * k) + " host 0.0\n";
+        }
+        const std::string p = d.write("none50.clf", text);
+        CarmenLogSource src(p);
+        std::vector<LaserScan> out;
+        while (auto r = src.next())
+            if (auto* s = std::get_if<LaserScan>(&*r)) out.push_back(*s);
+        QCOMPARE(out.size(), std::size_t(scans));
+        QCOMPARE(src.skippedLines(), std::size_t(0));  // a warning, no line skipped
+        QCOMPARE(src.warnings().size(), std::size_t(1));
+        qInfo("%s", src.warnings()[0].c_str());
+        QVERIFY(src.warnings()[0].find("none50.clf") == 0);
+        QVERIFY(src.warnings()[0].find("no-return value 50.000 m") != std::string::npos);
+        // Every scan, the first ones (read ahead for the verdict) too: 50 m is no return, and
+        // the real ranges are untouched.
+        for (const LaserScan& s : out) {
+            for (std::size_t i = 0; i < s.ranges.size(); ++i) {
+                const bool none = (i + static_cast<std::size_t>(&s - out.data())) % 3 == 0;
+                QCOMPARE(s.isHit(i), !none);
+            }
+        }
+        // Switched off, the log reads as it is.
+        CarmenOptions off;
+        off.detect_no_return = false;
+        const auto raw = readCarmenScans(p, off);
+        QVERIFY(raw.front().isHit(0));
+        QCOMPARE(raw.front().ranges[0], 50.0f);
+    }
+    void noFalseNoReturnValue() {
+        // Real distances, however often they recur, are not taken for a no-return value:
+        // constant ranges (a robot standing in front of a wall) and a log with no such value.
+        TempDir d;
+        std::string text;
+        for (int k = 0; k < 150; ++k) text += flaser(180, 3.0, 0.0, 1.0 + k);
+        CarmenLogSource constant(d.write("constant.clf", text));
+        std::size_t hits = 0;
+        while (auto r = constant.next())
+            if (auto* s = std::get_if<LaserScan>(&*r)) hits += s->isHit(0) ? 1 : 0;
+        QCOMPARE(hits, std::size_t(150));
+        QVERIFY(constant.warnings().empty());
+        for (const char* log :
+             {"mit-csail/mit-csail.clf.gz", "mit-csail/csail-corrected.log.gz",
+              "intel/intel-corrected.log.gz", "intel/intel-mrpt-raw.carmen.log.gz"}) {
+            const std::string path = test::sharedData(log);
+            if (path.empty()) continue;
+            CarmenLogSource src(path);
+            while (src.next()) {
+            }
+            const std::string first = src.warnings().empty() ? "" : src.warnings().front();
+            QVERIFY2(src.warnings().empty(), first.c_str());
+        }
+    }
 };
 
 QTEST_MAIN(TstCarmenLogSource)

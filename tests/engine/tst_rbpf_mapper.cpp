@@ -235,6 +235,31 @@ private slots:
         QVERIFY(r.ate < 0.5 * r.odometry_ate);
         QCOMPARE(m.name(), std::string("rbpf (GMapping)"));
     }
+    void neffStaysUpThroughTheLoop() {
+        // The lab loop closes back at the start. The weights must not collapse onto one
+        // particle on the way (adaptive resampling, smoothed likelihoods): Neff after every
+        // update stays above a fifth of the particles, and resampling stays occasional.
+        const int n = 10;
+        RbpfMapper m(labParams(n), {1, 2});
+        SimulatorSource src(shippedScenario("lab"));
+        double min_neff = n;
+        int updates = 0;
+        while (auto reading = src.next()) {
+            if (auto* s = std::get_if<LaserScan>(&*reading)) {
+                if (m.addScan(*s)) {
+                    min_neff = std::min(min_neff, m.health().neff);
+                    ++updates;
+                }
+            } else if (auto* imu = std::get_if<Imu>(&*reading)) {
+                m.addImu(*imu);
+            }
+        }
+        qInfo("lab loop: %d updates, %d resamplings, lowest Neff %.2f of %d", updates,
+              m.health().resamples, min_neff, n);
+        QVERIFY(updates > 40);
+        QVERIFY(min_neff > 0.2 * n);
+        QVERIFY(m.health().resamples * 4 < updates);
+    }
     void imuRemovesSlipGhost() {
         // lab-slip: the robot is spun 56 deg while the encoders read nothing. Its robot has no
         // IMU; given one, the IMU yaw rate replaces the odometry rotation in the motion step,
@@ -264,6 +289,33 @@ private slots:
         QVERIFY(lastHeadingError(b) > 0.5);
         QVERIFY(a.ate < 0.06);
         QVERIFY(a.ate < b.ate);
+    }
+    void fusedImuNoWorseThanEither() {
+        // lab-slip with a drifting gyro (bias 0.03 rad/s: 2.7 rad over the tour if integrated
+        // raw). The odometry alone misses the 56 deg spin; the raw gyro alone drifts; the
+        // fused rotation (gyro, its bias learnt against the odometry while the wheels report
+        // no turn) must be no worse than either, here and with the default small bias.
+        for (const double bias : {0.03, 0.0005}) {
+            Scenario slip = shippedScenario("lab-slip");
+            slip.imu = ImuConfig{};
+            slip.imu.bias = bias;
+            RbpfOptions fused{3, 2, true, true}, gyro{3, 2, true, false}, odometry{3, 2, false};
+            RbpfMapper mf(labParams(10), fused), mg(labParams(10), gyro),
+                mo(labParams(10), odometry);
+            const RunResult f = runScenario(slip, mf);
+            const RunResult g = runScenario(slip, mg);
+            const RunResult o = runScenario(slip, mo);
+            qInfo(
+                "lab-slip, gyro bias %.4f rad/s: ATE fused %.3f m, gyro alone %.3f m, odometry "
+                "alone %.3f m; max heading error %.3f / %.3f / %.3f rad",
+                bias, f.ate, g.ate, o.ate, f.max_heading_error, g.max_heading_error,
+                o.max_heading_error);
+            QVERIFY(f.ate <= std::min(g.ate, o.ate) + 0.005);
+            QVERIFY(f.max_heading_error < 0.1);
+            QVERIFY(f.ate < 0.06);
+            // The learnt bias keeps the heading closer than the raw gyro does.
+            if (bias > 0.01) QVERIFY(f.max_heading_error < 0.75 * g.max_heading_error);
+        }
     }
     void copyOnWriteTiles() {
         SharedTileMap a(0.05, {-2, -2, 2, 2});
