@@ -13,6 +13,14 @@ target_compile_definitions(augmap-cli PRIVATE AUGMAP_VERSION="${PROJECT_VERSION}
 
 install(TARGETS augmap-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# With Qt: the rosbridge link (app/rosbridge), which augmap-cli serves and connects with.
+if(AUGMAP_BUILD_APP)
+    add_subdirectory(rosbridge)
+    target_sources(augmap-cli PRIVATE cli/cli_rosbridge.h cli/cli_rosbridge.cpp)
+    target_link_libraries(augmap-cli PRIVATE augmap_rosbridge)
+    target_compile_definitions(augmap-cli PRIVATE AUGMAP_WITH_ROSBRIDGE=1)
+endif()
+
 if(NOT AUGMAP_BUILD_APP)
     return()
 endif()

@@ -1,4 +1,4 @@
-// augmap-cli: the headless side of augmap (engine only, no Qt).
+// augmap-cli: the headless side of augmap (the engine; with Qt also the rosbridge link).
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -23,6 +23,21 @@ constexpr const char* kUsage =
     "      map with the edits in colour). --edits plays an edit script: operator actions at\n"
     "      sensor times (see engine/edit/edit_script.h); scenarios report accuracy against\n"
     "      their ground truth in metrics.json.\n"
+    "      --speed X plays sensor time at X times real time (0, the default: as fast as "
+    "possible).\n"
+    "  augmap-cli run ... --rosbridge-listen [ADDRESS:]PORT\n"
+    "      Also serves rosbridge v2 (websocket, JSON / CBOR) on ADDRESS (127.0.0.1 unless given;\n"
+    "      port 0: any free port): /map (M, latched), /map_to_unity (H), /map_robot (G), the\n"
+    "      stream being mapped (/scan /odom /tf /tf_static /imu); takes /Edited_map. After the\n"
+    "      run it keeps serving until Ctrl+C. --rosbridge-wait N: start mapping once N clients\n"
+    "      subscribe to /scan.\n"
+    "  augmap-cli run --rosbridge ws://HOST:PORT [--out DIR] [--idle-timeout S]\n"
+    "                 [--scan-topic T] [--odom-topic T] [--tf-topic T] [--tf-static-topic T]\n"
+    "                 [--imu-topic T] [--map-topic T] [--odom-frame F] [--base-frame F]\n"
+    "                 [--rosbridge-style auto|ros1|ros2] [--rosbridge-compression none|cbor]\n"
+    "      Maps a robot through its rosbridge server (ROS 1 or ROS 2), publishes M back on\n"
+    "      /map (latched), reconnects when the link drops; ends on Ctrl+C or after S seconds\n"
+    "      without a reading, and writes DIR as above.\n"
     "  augmap-cli params      lists the mapper parameters and their defaults\n"
     "  augmap-cli --version\n"
     "exit codes: 0 success, 1 runtime failure, 2 bad input or usage\n";

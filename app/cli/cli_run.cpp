@@ -2,13 +2,16 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "cli_args.h"
 #include "core/process_stats.h"
@@ -20,7 +23,12 @@
 #include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
 #include "slam/gmapping_params.h"
+#include "sources/live_source.h"
 #include "sources/simulator_source.h"
+
+#ifdef AUGMAP_WITH_ROSBRIDGE
+#include "cli_rosbridge.h"
+#endif
 
 namespace augmap::cli {
 namespace {
@@ -124,6 +132,18 @@ bool editsInForce(const EditLayer& wanted, const EditLayer* held, const Occupanc
     return true;
 }
 
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void onInterrupt(int) {
+    g_interrupted = true;
+}
+
+// Ctrl+C / SIGTERM end a live or served run cleanly (outputs written) instead of killing it.
+void catchInterrupts() {
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+}
+
 }  // namespace
 
 int runParams() {
@@ -133,14 +153,33 @@ int runParams() {
 }
 
 int runRun(int argc, char** argv) {
-    const Args args(
-        argc, argv, 2,
-        {"scenario", "log", "out", "particles", "seed", "threads", "mapper", "param", "edits"},
-        {"quiet"});
+    std::vector<std::string> value_options = {"scenario", "log",     "out",         "particles",
+                                              "seed",     "threads", "mapper",      "param",
+                                              "edits",    "speed",   "idle-timeout"};
+#ifdef AUGMAP_WITH_ROSBRIDGE
+    for (const auto& list : {rosbridgeServerOptions(), rosbridgeClientOptions()})
+        value_options.insert(value_options.end(), list.begin(), list.end());
+#else
+    value_options.insert(value_options.end(), {"rosbridge", "rosbridge-listen"});
+#endif
+    const Args args(argc, argv, 2, value_options, {"quiet"});
     SourceSpec spec;
-    if (args.has("scenario") == args.has("log"))
-        throw UsageError("give exactly one of --scenario or --log");
-    if (auto s = args.value("scenario")) {
+    const bool live = args.has("rosbridge");
+    if (int(args.has("scenario")) + int(args.has("log")) + int(live) != 1)
+        throw UsageError("give exactly one of --scenario, --log or --rosbridge");
+#ifndef AUGMAP_WITH_ROSBRIDGE
+    if (live || args.has("rosbridge-listen"))
+        throw UsageError("this augmap-cli was built without Qt WebSockets (no rosbridge)");
+#endif
+    const double speed = args.number("speed", 0.0);
+    if (!(speed >= 0.0) || !std::isfinite(speed))
+        throw UsageError("--speed must be 0 (as fast as possible) or a positive rate");
+    const double idle_timeout = args.number("idle-timeout", 0.0);
+    if (!(idle_timeout >= 0.0) || !std::isfinite(idle_timeout))
+        throw UsageError("--idle-timeout must be 0 (never) or a number of seconds");
+    if (live) {
+        spec.kind = SourceSpec::Kind::CarmenLog;  // unused: the source is the robot link
+    } else if (auto s = args.value("scenario")) {
         spec.kind = SourceSpec::Kind::Scenario;
         spec.location = *s;
     } else {
@@ -188,7 +227,31 @@ int runRun(int argc, char** argv) {
 
     const auto wall0 = std::chrono::steady_clock::now();
     const double cpu0 = processCpuSeconds();
-    std::unique_ptr<MappingPipeline> pipeline = makePipeline(spec);  // throws on bad input
+    std::unique_ptr<MappingPipeline> pipeline;
+    std::shared_ptr<LiveSource> live_source;
+#ifdef AUGMAP_WITH_ROSBRIDGE
+    std::shared_ptr<RosbridgeClient> client;
+    std::shared_ptr<RosbridgeServer> server;
+    if (live) {
+        const RosbridgeClientOptions options = rosbridgeClientOptionsFrom(args);
+        ensureQtCoreApplication();
+        live_source = std::make_shared<LiveSource>(options.url, 1'000'000);
+        try {
+            client = RosbridgeClient::start(options, live_source);
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(e.what());
+        }
+        pipeline = std::make_unique<MappingPipeline>(readerOf(live_source), makeMapper(spec));
+        pipeline->addLink(client);
+    } else {
+        pipeline = makePipeline(spec);  // throws on bad input
+    }
+    server = startRosbridgeServer(args, !live);
+    if (server) pipeline->addLink(server);
+    if (live || server) catchInterrupts();
+#else
+    pipeline = makePipeline(spec);  // throws on bad input
+#endif
     if (!quiet)
         std::fprintf(stderr, "mapping %s with %s\n", pipeline->source().description().c_str(),
                      pipeline->mapper().name().c_str());
@@ -221,12 +284,50 @@ int runRun(int argc, char** argv) {
     Progress progress(!quiet);
     std::size_t warned = 0;
     double first_stamp = std::numeric_limits<double>::quiet_NaN();
+    std::string link_state;
+    const auto printWarnings = [&] {
+        if (const std::optional<LinkStatus> ls = pipeline->source().linkStatus();
+            ls && ls->state != link_state) {
+            link_state = ls->state;
+            std::fprintf(stderr, "rosbridge: %s\n", link_state.c_str());
+        }
+        const auto& w = pipeline->source().warnings();
+        for (; warned < w.size(); ++warned) {
+            if (!quiet) std::fprintf(stderr, "\n");
+            std::fprintf(stderr, "warning: %s\n", w[warned].c_str());
+        }
+    };
     std::optional<MapUpdate> last;
+    const auto paced_from = std::chrono::steady_clock::now();
+    auto last_reading = std::chrono::steady_clock::now();
     while (!pipeline->finished()) {
+        if (g_interrupted) {
+            if (!live_source) break;  // a log or scenario: stop here and write what is mapped
+            live_source->close();     // a robot: map what was received, then finish
+        }
         const std::size_t scans_before = pipeline->scansProcessed();
         std::optional<MapUpdate> u = pipeline->step();
+        if (pipeline->waiting()) {
+            printWarnings();
+            const double idle =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - last_reading)
+                    .count();
+            if (idle_timeout > 0.0 && pipeline->scansProcessed() > 0 && idle >= idle_timeout)
+                live_source->close();
+            pipeline->waitForReading(std::chrono::milliseconds(100));
+            continue;
+        }
+        last_reading = std::chrono::steady_clock::now();
         const bool scanned = pipeline->scansProcessed() > scans_before;
         if (std::isnan(first_stamp) && scanned) first_stamp = pipeline->stamp();
+        if (speed > 0.0 && scanned && !live_source) {
+            // Sensor time played at `speed` times real time.
+            const auto due =
+                paced_from +
+                std::chrono::duration_cast<std::chrono::nanoseconds>(
+                    std::chrono::duration<double>((pipeline->stamp() - first_stamp) / speed));
+            std::this_thread::sleep_until(due);
+        }
         if (scanned && player && !player->done()) {
             if (!frame_known) {
                 // Script coordinates in the simulated world go into the map frame, which puts
@@ -255,11 +356,7 @@ int runRun(int argc, char** argv) {
             }
         }
         if (u) last = std::move(u);
-        const auto& w = pipeline->source().warnings();
-        for (; warned < w.size(); ++warned) {
-            if (!quiet) std::fprintf(stderr, "\n");
-            std::fprintf(stderr, "warning: %s\n", w[warned].c_str());
-        }
+        printWarnings();
         if (pipeline->scansProcessed() % 10 == 0)
             progress.update(pipeline->source().progress(), pipeline->scansProcessed(),
                             pipeline->stamp());
@@ -313,6 +410,12 @@ int runRun(int argc, char** argv) {
           {"free", cells.free},
           {"unknown", cells.unknown}}},
     };
+    if (const std::optional<LinkStatus> ls = pipeline->source().linkStatus()) {
+        metrics["link"] = {{"endpoint", ls->endpoint},
+                           {"scans_received", ls->scans_received},
+                           {"scans_queued", ls->scans_queued},
+                           {"dropped", ls->dropped}};
+    }
     const double sensor = metrics["sensor_seconds"].get<double>();
     metrics["realtime_factor"] = wall > 0 ? sensor / wall : 0.0;
     if (sim) {
@@ -388,6 +491,18 @@ int runRun(int argc, char** argv) {
             stderr, "%zu actions (%zu cells changed, %zu tile clicks), edits in force at end: %s\n",
             player->actionsApplied(), player->cellsChanged(), player->tileClicks(),
             metrics["edits_in_force_at_end"].get<bool>() ? "yes" : "no");
+#ifdef AUGMAP_WITH_ROSBRIDGE
+    if (server && !g_interrupted) {
+        // The run is over; web pages keep the last maps (latched) and may still send edits.
+        std::fprintf(stderr, "rosbridge: run finished; still serving %s (Ctrl+C to stop)\n",
+                     server->url().c_str());
+        std::fflush(stderr);
+        while (!g_interrupted) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            if (server->hasRemoteEdits()) pipeline->publish();
+        }
+    }
+#endif
     return 0;
 }
 

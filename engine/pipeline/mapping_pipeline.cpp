@@ -113,6 +113,7 @@ void MappingPipeline::installPrior() {
 }
 
 MapUpdate MappingPipeline::publish() {
+    takeRemoteEdits();  // also after the end of the stream, while a server lingers
     m_last_publish = m_stamp;
     m_scans_at_publish = m_scans;
     MapUpdate u;

@@ -51,7 +51,8 @@ public:
     // Returns nullopt (and sets finished()) at the end of the stream, or with waiting() set when
     // a live source has nothing yet.
     std::optional<MapUpdate> step();
-    // Publishes now, whatever the period (used at the end of a run and after a new U).
+    // Publishes now, whatever the period (used at the end of a run and after a new U); takes
+    // the links' remote edits first.
     MapUpdate publish();
     bool finished() const { return m_finished; }
     // True when the last step() found no reading from a live source that has not ended.

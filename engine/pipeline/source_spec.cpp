@@ -63,6 +63,14 @@ void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec) {
     }
 }
 
+std::unique_ptr<Mapper> makeMapper(const SourceSpec& spec) {
+    if (spec.mapper == SourceSpec::MapperKind::Odometry) return std::make_unique<LogOddsMapper>();
+    GMappingParams params;
+    params.particles = spec.particles;
+    for (const auto& [name, value] : spec.mapper_params) setGMappingParam(params, name, value);
+    return makeRbpfMapper(params, RbpfOptions{spec.seed, spec.threads});
+}
+
 std::unique_ptr<MappingPipeline> makePipeline(const SourceSpec& spec) {
     std::unique_ptr<SensorSource> source;
     if (spec.kind == SourceSpec::Kind::Scenario) {
@@ -71,16 +79,7 @@ std::unique_ptr<MappingPipeline> makePipeline(const SourceSpec& spec) {
     } else {
         source = openCarmenLog(spec.location);
     }
-    std::unique_ptr<Mapper> mapper;
-    if (spec.mapper == SourceSpec::MapperKind::Odometry) {
-        mapper = std::make_unique<LogOddsMapper>();
-    } else {
-        GMappingParams params;
-        params.particles = spec.particles;
-        for (const auto& [name, value] : spec.mapper_params) setGMappingParam(params, name, value);
-        mapper = makeRbpfMapper(params, RbpfOptions{spec.seed, spec.threads});
-    }
-    auto pipeline = std::make_unique<MappingPipeline>(std::move(source), std::move(mapper));
+    auto pipeline = std::make_unique<MappingPipeline>(std::move(source), makeMapper(spec));
     if (spec.resume)
         pipeline->resumeFrom(spec.resume->robot_map, spec.resume->trajectory, spec.resume->stamp);
     return pipeline;

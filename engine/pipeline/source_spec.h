@@ -50,6 +50,11 @@ nlohmann::json sourceSpecToJson(const SourceSpec& spec);
 // naming the bad field.
 void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec);
 
+class Mapper;
+// The mapper the spec describes (seed, particles, parameters), for any source. Throws
+// std::invalid_argument for a bad parameter.
+std::unique_ptr<Mapper> makeMapper(const SourceSpec& spec);
+
 // Builds the pipeline the spec describes. Throws std::exception with a message that names the
 // file (missing scenario, unreadable log, bad parameter).
 std::unique_ptr<MappingPipeline> makePipeline(const SourceSpec& spec);
