@@ -71,6 +71,10 @@ void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec);
 // engine stays free of middleware). Replaces any factory registered before for `kind`.
 using PipelineFactory = std::function<std::unique_ptr<MappingPipeline>(const SourceSpec&)>;
 void registerPipelineFactory(SourceSpec::Kind kind, PipelineFactory factory);
+class Mapper;
+// The mapper the spec describes (seed, particles, parameters), for any source. Throws
+// std::invalid_argument for a bad parameter.
+std::unique_ptr<Mapper> makeMapper(const SourceSpec& spec);
 
 // Builds the pipeline the spec describes. Throws std::exception with a message that names the
 // file (missing scenario, unreadable log, bad parameter).
