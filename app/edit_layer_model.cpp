@@ -1,8 +1,55 @@
 #include "edit_layer_model.h"
 
+#include <algorithm>
+
 namespace augmap {
 
-EditLayerModel::EditLayerModel(QObject* parent) : QObject(parent) {}
+namespace {
+template <class Steps, class Model>
+void eraseStepsOf(Steps& steps, Model* m) {
+    steps.erase(
+        std::remove_if(steps.begin(), steps.end(), [m](const auto& s) { return s.model == m; }),
+        steps.end());
+}
+}  // namespace
+
+EditLayerModel::EditLayerModel(QObject* parent)
+    : QObject(parent), m_history(std::make_shared<History>()) {
+    m_history->models.push_back(this);
+}
+
+EditLayerModel::~EditLayerModel() {
+    forgetSteps();
+    auto& models = m_history->models;
+    models.erase(std::remove(models.begin(), models.end(), this), models.end());
+}
+
+void EditLayerModel::shareHistoryWith(EditLayerModel* other) {
+    if (!other || other->m_history == m_history) return;
+    endStroke();
+    forgetSteps();  // a fresh start: steps of two histories have no common order
+    auto& models = m_history->models;
+    models.erase(std::remove(models.begin(), models.end(), this), models.end());
+    m_history = other->m_history;
+    m_history->models.push_back(this);
+    historyChanged();
+}
+
+void EditLayerModel::forgetSteps() {
+    eraseStepsOf(m_history->undo, this);
+    eraseStepsOf(m_history->redo, this);
+}
+
+void EditLayerModel::pushUndo(Stroke s) {
+    m_history->undo.push_back({this, std::move(s)});
+    m_history->redo.clear();
+}
+
+void EditLayerModel::historyChanged() {
+    for (EditLayerModel* m : m_history->models)
+        if (m != this) emit m->changed();
+    emit changed();
+}
 
 void EditLayerModel::reset(double resolution) {
     std::vector<WorldCell> cells;
@@ -10,8 +57,7 @@ void EditLayerModel::reset(double resolution) {
     m_layer = EditLayer(resolution);
     m_sent = EditLayer(resolution);
     m_touched.clear();
-    m_undo.clear();
-    m_redo.clear();
+    forgetSteps();
     m_stroke.clear();
     m_in_stroke = false;
     finishChange(cells);
@@ -35,8 +81,7 @@ bool EditLayerModel::setCell(const WorldCell& w, int value) {
         emit cellsChanged({w});
         emit changed();
     } else {
-        m_undo.push_back({c});
-        m_redo.clear();
+        pushUndo({c});
         finishChange({w});
     }
     return true;
@@ -46,15 +91,15 @@ void EditLayerModel::endStroke() {
     if (!m_in_stroke) return;
     m_in_stroke = false;
     if (m_stroke.empty()) return;
-    m_undo.push_back(std::move(m_stroke));
+    pushUndo(std::move(m_stroke));
     m_stroke.clear();
-    m_redo.clear();
-    emit changed();
+    historyChanged();
 }
 
 int EditLayerModel::applyChanges(const std::vector<EditChange>& changes) {
     for (const auto& c : changes)
-        if (!isValidEdit(c.value)) throw EditError("edit value is not one of 0, 100, -100");
+        if (!isValidEdit(c.value))
+            throw EditError("edit value is not one of " + std::string(kEditValuesText));
     Stroke s;
     std::vector<WorldCell> cells;
     for (const auto& c : changes) {
@@ -67,8 +112,7 @@ int EditLayerModel::applyChanges(const std::vector<EditChange>& changes) {
     }
     if (s.empty()) return 0;
     const int n = static_cast<int>(s.size());
-    m_undo.push_back(std::move(s));
-    m_redo.clear();
+    pushUndo(std::move(s));
     finishChange(cells);
     return n;
 }
@@ -93,23 +137,23 @@ void EditLayerModel::replay(const Stroke& s, bool forward) {
 }
 
 void EditLayerModel::undo() {
-    endStroke();
-    if (m_undo.empty()) return;
-    Stroke s = std::move(m_undo.back());
-    m_undo.pop_back();
-    replay(s, false);
-    m_redo.push_back(std::move(s));
-    emit changed();
+    for (EditLayerModel* m : m_history->models) m->endStroke();
+    if (m_history->undo.empty()) return;
+    Step s = std::move(m_history->undo.back());
+    m_history->undo.pop_back();
+    s.model->replay(s.stroke, false);
+    m_history->redo.push_back(std::move(s));
+    historyChanged();
 }
 
 void EditLayerModel::redo() {
-    endStroke();
-    if (m_redo.empty()) return;
-    Stroke s = std::move(m_redo.back());
-    m_redo.pop_back();
-    replay(s, true);
-    m_undo.push_back(std::move(s));
-    emit changed();
+    for (EditLayerModel* m : m_history->models) m->endStroke();
+    if (m_history->redo.empty()) return;
+    Step s = std::move(m_history->redo.back());
+    m_history->redo.pop_back();
+    s.model->replay(s.stroke, true);
+    m_history->undo.push_back(std::move(s));
+    historyChanged();
 }
 
 void EditLayerModel::clearAll() {
@@ -121,7 +165,7 @@ void EditLayerModel::clearAll() {
 void EditLayerModel::finishChange(const std::vector<WorldCell>& cells) {
     ++m_revision;
     if (!cells.empty()) emit cellsChanged(cells);
-    emit changed();
+    historyChanged();
 }
 
 EditLayerPtr EditLayerModel::takeSnapshot() {

@@ -3,6 +3,7 @@
 #include <QtQml/qqmlregistration.h>
 #include <QObject>
 
+#include <memory>
 #include <unordered_set>
 #include <vector>
 
@@ -25,6 +26,12 @@ class EditLayerModel : public QObject {
 
 public:
     explicit EditLayerModel(QObject* parent = nullptr);
+    ~EditLayerModel() override;
+
+    // Joins `other`'s undo / redo history (the keepout zone with the edit layer): from then on
+    // undo and redo on either model step back and forth through the strokes of both, in the
+    // order they were made, and canUndo / canRedo are the same on both.
+    void shareHistoryWith(EditLayerModel* other);
 
     const EditLayer& layer() const { return m_layer; }
     // Starts a new empty layer at `resolution` (a new map); clears history.
@@ -46,8 +53,8 @@ public:
 
     int count() const { return static_cast<int>(m_layer.size()); }
     int pendingCount() const { return static_cast<int>(m_touched.size()); }
-    bool canUndo() const { return !m_undo.empty(); }
-    bool canRedo() const { return !m_redo.empty(); }
+    bool canUndo() const { return !m_history->undo.empty(); }
+    bool canRedo() const { return !m_history->redo.empty(); }
     // Increases with every change of the layer.
     quint64 revision() const { return m_revision; }
 
@@ -68,13 +75,28 @@ private:
         std::int8_t after;
     };
     using Stroke = std::vector<CellChange>;
+    // The undo / redo stacks, shared by the models of one history; each step names its model.
+    struct Step {
+        EditLayerModel* model;
+        Stroke stroke;
+    };
+    struct History {
+        std::vector<Step> undo, redo;
+        std::vector<EditLayerModel*> models;
+    };
     void replay(const Stroke& s, bool forward);
     void finishChange(const std::vector<WorldCell>& cells);
+    // Pushes a finished stroke of this model and drops the redo steps.
+    void pushUndo(Stroke s);
+    // Drops this model's steps from the history.
+    void forgetSteps();
+    // Emits changed() on every model of the history (their canUndo / canRedo follow).
+    void historyChanged();
 
     EditLayer m_layer;
     EditLayer m_sent;
     std::unordered_set<WorldCell, WorldCellHash> m_touched;  // cells changed since last send
-    std::vector<Stroke> m_undo, m_redo;
+    std::shared_ptr<History> m_history;
     Stroke m_stroke;
     std::vector<WorldCell> m_stroke_cells;
     bool m_in_stroke = false;

@@ -47,6 +47,7 @@ SessionController::SessionController(QObject* parent)
     qRegisterMetaType<EditChangesPtr>();
     qRegisterMetaType<SourceSpecPtr>();
     qRegisterMetaType<Pose2D>();
+    m_keepout.shareHistoryWith(&m_edits);  // Undo steps back through keepout strokes too
 
     m_spec.scenario_dirs =
         defaultScenarioDirs(QCoreApplication::applicationDirPath().toStdString());

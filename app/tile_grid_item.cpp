@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "edit/edit_tools.h"
+#include "edit/edit_dispatch.h"
 #include "edit_layer_model.h"
 #include "grid/line_raster.h"
 #include "session_controller.h"
@@ -65,6 +65,29 @@ void setPoints(QSGGeometryNode* node, const std::vector<QPointF>& pts) {
 }
 
 }  // namespace
+
+static OperatorTool operatorTool(TileGridItem::Tool t) {
+    using T = TileGridItem::Tool;
+    switch (t) {
+        case T::Add:
+            return OperatorTool::Add;
+        case T::Delete:
+            return OperatorTool::Delete;
+        case T::Keepout:
+            return OperatorTool::Keepout;
+        case T::Unknown:
+            return OperatorTool::Unknown;
+        case T::Line:
+            return OperatorTool::Line;
+        case T::Rect:
+            return OperatorTool::Rect;
+        case T::Erase:
+            return OperatorTool::Erase;
+        case T::Revert:
+        default:
+            return OperatorTool::Revert;
+    }
+}
 
 TileGridItem::TileGridItem(QQuickItem* parent) : QQuickItem(parent) {
     setFlag(ItemHasContents, true);
@@ -310,32 +333,14 @@ int TileGridItem::cursorEdit() const {
 
 bool TileGridItem::applyToolToCell(CellIndex c) {
     EditLayerModel* model = strokeModel();
-    if (!m_snapshot || !model || !m_snapshot->merged->info().contains(c)) return false;
-    const TiledGrid& robot = *m_snapshot->robot;
-    const GridInfo& info = robot.info();
-    const EditLayer& current = model->layer();
-    std::vector<CellIndex> cells{c};
-    if (m_brush_radius > 0.0)
-        cells = cellsInDisc(info, {info.cellCenterX(c.x), info.cellCenterY(c.y)}, m_brush_radius);
-    std::vector<EditChange> changes;
-    switch (m_tool) {
-        case Tool::Add:  // free or unknown cells become occupied (and my deletions are dropped)
-            for (const CellIndex& k : cells) {
-                const auto one =
-                    tileAddChanges(robot, {info.cellCenterX(k.x), info.cellCenterY(k.y)}, current);
-                changes.insert(changes.end(), one.begin(), one.end());
-            }
-            break;
-        case Tool::Delete:  // occupied cells become free (and my additions are dropped)
-            changes = eraseChanges(robot, cells, current);
-            break;
-        case Tool::Keepout:  // paints the zone; with Shift held, erases it
-            changes =
-                paintChanges(info, cells, m_erase_modifier ? kEditNone : kEditOccupied, current);
-            break;
-        default:
-            return false;
-    }
+    if (!m_snapshot || !model || !m_snapshot->merged->info().contains(c) || isDragTool() ||
+        m_tool == Tool::Pan)
+        return false;
+    const GridInfo& info = m_snapshot->robot->info();
+    const WorldPoint at{info.cellCenterX(c.x), info.cellCenterY(c.y)};
+    const std::vector<EditChange> changes = actionChanges(
+        operatorAction(operatorTool(m_tool), at, at, m_brush_radius, m_erase_modifier),
+        *m_snapshot->robot, model->layer());
     bool changed = false;
     for (const EditChange& e : changes) changed |= model->setCell(e.cell, e.value);
     return changed;
@@ -349,7 +354,6 @@ bool TileGridItem::isDragTool() const {
 int TileGridItem::applyDrag(double x0, double y0, double x1, double y1, bool alternate) {
     if (!m_snapshot || !m_session || !isDragTool()) return 0;
     const TiledGrid& robot = *m_snapshot->robot;
-    const GridInfo& info = robot.info();
     const QPointF a = itemToWorld({x0, y0}), b = itemToWorld({x1, y1});
     const WorldPoint p0{a.x(), a.y()}, p1{b.x(), b.y()};
     if (m_tool == Tool::Pose) {
@@ -361,18 +365,9 @@ int TileGridItem::applyDrag(double x0, double y0, double x1, double y1, bool alt
         return 1;
     }
     EditLayerModel* model = m_session->editLayer();
-    const EditLayer& current = model->layer();
-    std::vector<EditChange> changes;
-    if (m_tool == Tool::Line)
-        changes = lineChanges(info, p0, p1, std::max(info.resolution, 2.0 * m_brush_radius),
-                              kEditOccupied, current);
-    else if (m_tool == Tool::Rect)
-        changes = rectangleChanges(info, p0, p1, kEditOccupied, !alternate, current);
-    else if (m_tool == Tool::Erase)
-        changes = eraseRectChanges(robot, p0, p1, current);
-    else
-        changes = revertRectChanges(info, p0, p1, current);
-    return model->applyChanges(changes);
+    return model->applyChanges(
+        actionChanges(operatorAction(operatorTool(m_tool), p0, p1, m_brush_radius, alternate),
+                      robot, model->layer()));
 }
 
 Pose2D TileGridItem::poseFromDrag(double x0, double y0, double x1, double y1) const {

@@ -56,7 +56,7 @@ public:
     // obstacles in it become free), Revert (a region: my edits in it dropped) act on a dragged
     // segment or rectangle; Pose sets the robot's real pose (press at it, drag towards its
     // heading).
-    enum class Tool { Pan, Add, Delete, Keepout, Line, Rect, Erase, Revert, Pose };
+    enum class Tool { Pan, Add, Delete, Keepout, Line, Rect, Erase, Revert, Pose, Unknown };
     Q_ENUM(Tool)
     enum class DisplayMode { Merged, Robot, Difference };
     Q_ENUM(DisplayMode)

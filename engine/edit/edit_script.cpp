@@ -188,41 +188,6 @@ EditAction parseAction(const json& v, const std::string& file, std::size_t index
     return a;
 }
 
-WorldPoint transformed(const Pose2D& t, WorldPoint p) {
-    const Pose2D q = t.compose({p.x, p.y, 0.0});
-    return {q.x, q.y};
-}
-
-bool rotates(const Pose2D& t) {
-    return std::abs(t.theta) > 1e-9;
-}
-
-// The rectangle's corners, counter-clockwise, carried into the map frame.
-std::vector<WorldPoint> rectCorners(const Pose2D& t, WorldPoint a, WorldPoint b) {
-    const double x0 = std::min(a.x, b.x), x1 = std::max(a.x, b.x);
-    const double y0 = std::min(a.y, b.y), y1 = std::max(a.y, b.y);
-    return {transformed(t, {x0, y0}), transformed(t, {x1, y0}), transformed(t, {x1, y1}),
-            transformed(t, {x0, y1})};
-}
-
-// Cells of a region (rect, polygon, disc) in the map frame.
-std::vector<CellIndex> regionCells(const EditAction& a, const GridInfo& info, const Pose2D& t) {
-    switch (a.region) {
-        case EditAction::Region::Disc:
-            return cellsInDisc(info, transformed(t, a.at), a.radius);
-        case EditAction::Region::Polygon: {
-            std::vector<WorldPoint> poly;
-            for (const WorldPoint& p : a.points) poly.push_back(transformed(t, p));
-            return cellsInPolygon(info, poly);
-        }
-        case EditAction::Region::Rect:
-            break;
-    }
-    if (!rotates(t))
-        return cellsInRect(info, transformed(t, a.points[0]), transformed(t, a.points[1]));
-    return cellsInPolygon(info, rectCorners(t, a.points[0], a.points[1]));
-}
-
 }  // namespace
 
 EditScript parseEditScript(const json& doc, const std::string& file) {
@@ -260,45 +225,6 @@ EditScript loadEditScript(const std::string& path) {
         throw EditScriptError(path, "", std::string("not valid JSON: ") + e.what());
     }
     return parseEditScript(doc, path);
-}
-
-std::vector<EditChange> actionChanges(const EditAction& a, const OccupancyGrid& robot,
-                                      const EditLayer& current, const Pose2D& t) {
-    const GridInfo& info = robot.info();
-    switch (a.tool) {
-        case EditTool::Line: {
-            const double width = a.width > 0.0 ? a.width : info.resolution;
-            return lineChanges(info, transformed(t, a.points[0]), transformed(t, a.points[1]),
-                               width, a.value, current);
-        }
-        case EditTool::Rect: {
-            if (!rotates(t))
-                return rectangleChanges(info, transformed(t, a.points[0]),
-                                        transformed(t, a.points[1]), a.value, a.filled, current);
-            const std::vector<WorldPoint> c = rectCorners(t, a.points[0], a.points[1]);
-            if (a.filled) return paintChanges(info, cellsInPolygon(info, c), a.value, current);
-            std::vector<CellIndex> cells;
-            for (std::size_t i = 0; i < c.size(); ++i) {
-                const std::vector<CellIndex> side =
-                    cellsOnLine(info, c[i], c[(i + 1) % c.size()], info.resolution);
-                cells.insert(cells.end(), side.begin(), side.end());
-            }
-            return paintChanges(info, cells, a.value, current);
-        }
-        case EditTool::Brush:
-            return brushChanges(info, transformed(t, a.at), a.radius, a.value, current);
-        case EditTool::Erase:
-            return eraseChanges(robot, regionCells(a, info, t), current);
-        case EditTool::Revert:
-            return paintChanges(info, regionCells(a, info, t), kEditNone, current);
-        case EditTool::Tile:
-            return a.value == kEditOccupied
-                       ? tileAddChanges(robot, transformed(t, a.at), current)
-                       : tileDeleteChanges(robot, transformed(t, a.at), current);
-        case EditTool::Pose:
-            break;
-    }
-    return {};
 }
 
 EditScriptPlayer::EditScriptPlayer(EditScript script, const Pose2D& script_to_map)

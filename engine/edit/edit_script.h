@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/pose2d.h"
-#include "edit/edit_tools.h"
+#include "edit/edit_dispatch.h"
 
 namespace augmap {
 
@@ -48,24 +48,6 @@ private:
 // frame) or in the mapper's map frame ("map": the robot's pose at the first scan at the origin).
 // Unknown keys are errors.
 
-enum class EditTool { Line, Rect, Brush, Erase, Revert, Tile, Pose };
-
-// One operator action of a script, in the script's frame.
-struct EditAction {
-    enum class Region { Rect, Polygon, Disc };
-    std::size_t index = 0;  // position in the file's "actions"
-    double t = 0.0;
-    EditTool tool = EditTool::Line;
-    int value = kEditOccupied;       // line / rect / brush / tile: 100, -100 or 0
-    Region region = Region::Rect;    // erase / revert
-    std::vector<WorldPoint> points;  // line: from, to; rect / region Rect: min, max; polygon
-    WorldPoint at;                   // brush, tile, region Disc
-    double radius = 0.0;             // brush, region Disc
-    double width = 0.0;              // line; 0: one cell
-    bool filled = true;              // rect
-    Pose2D pose;                     // pose (theta in radians)
-};
-
 struct EditScript {
     std::string file;
     bool map_frame = false;           // "frame": "map"
@@ -77,10 +59,7 @@ EditScript parseEditScript(const nlohmann::json& doc, const std::string& file);
 // Reads and parses a script file. Throws EditScriptError (missing file, bad JSON, bad field).
 EditScript loadEditScript(const std::string& path);
 
-// The cell changes one (non-pose) action makes on robot map `robot` (G) given the edit layer
-// `current`; the action's geometry is carried into the map frame by `script_to_map`.
-std::vector<EditChange> actionChanges(const EditAction& action, const OccupancyGrid& robot,
-                                      const EditLayer& current, const Pose2D& script_to_map = {});
+// The cell changes of one action: actionChanges (edit_dispatch.h), the app tools' code.
 
 // Plays a script into a pipeline: every action whose time has come is turned into EditChanges
 // against the latest G and applied with MappingPipeline::applyEditChanges (changes, never whole

@@ -37,7 +37,8 @@ void checkLayer(const GridInfo& info, const EditLayer& current) {
 
 void checkValue(int value) {
     if (!isValidEdit(value))
-        throw EditError("edit value " + std::to_string(value) + " is not one of 0, 100, -100");
+        throw EditError("edit value " + std::to_string(value) + " is not one of " +
+                        std::string(kEditValuesText));
 }
 
 // Range of cell columns whose centres lie in [lo, hi] (lo <= hi) on one axis.

@@ -96,7 +96,7 @@ bool parseRecord(std::string_view payload, JournalRecord& rec, std::string& erro
         if (!e.is_array() || e.size() != 3 || !e[0].is_number_integer() ||
             !e[1].is_number_integer() || !e[2].is_number_integer() ||
             !isValidEdit(e[2].get<int>())) {
-            error = "record holds a change that is not [x, y, 0 | 100 | -100]";
+            error = "record holds a change that is not [x, y, 0 | 100 | -100 | -1]";
             return false;
         }
         rec.changes.push_back({{e[0].get<std::int64_t>(), e[1].get<std::int64_t>()},
@@ -257,7 +257,8 @@ std::uint64_t EditJournal::append(double sensor_time, std::span<const EditChange
     for (const EditChange& e : changes) {
         if (!isValidEdit(e.value))
             throw std::invalid_argument("EditJournal::append: edit value " +
-                                        std::to_string(e.value) + " is not 0, 100 or -100");
+                                        std::to_string(e.value) + " is not one of " +
+                                        std::string(kEditValuesText));
         c.push_back({e.cell.x, e.cell.y, e.value});
     }
     if (m_fd < 0) throw IoError(m_path, "journal is closed");

@@ -35,6 +35,11 @@ struct GridMessage {
     RosTime map_load_time;
 };
 
+// An edit layer U in this encoding (augmap-cli merge --edits, /Edited_map) holds per cell 0 (no
+// edit), 100 (forced occupied), -100 (forced free), the paper's values, and augmap's extension
+// -1 (forced unknown: M and H become -1 there, whatever the robot map says). The paper's peers
+// never send -1, so their messages read as before; a peer that does not know the extension
+// reads a -1 cell as "unknown", which is what it asks for.
 // Parses rosbridge JSON. `source` names the input in error messages. Required: info.resolution,
 // info.width, info.height, info.origin.position.x / y, data; header, map_load_time, position.z
 // and orientation are optional. Throws IoError for malformed JSON (with byte, line and column),

@@ -57,7 +57,9 @@ void writeMapPicture(const OccupancyGrid& grid, const std::filesystem::path& fil
             const CellIndex c = info.fromWorldCell(w_cell);
             if (!info.contains(c)) continue;
             cells.at<cv::Vec3b>(h - 1 - c.y, c.x) =
-                bgr(value == kEditOccupied ? PictureColours::added : PictureColours::deleted);
+                bgr(value == kEditOccupied  ? PictureColours::added
+                    : value == kEditUnknown ? PictureColours::unknown
+                                            : PictureColours::deleted);
         }
     }
     cv::Mat picture = cells;

@@ -211,7 +211,8 @@ Session sessionFromJson(std::string_view text, const fs::path& source) {
         const WorldCell wc{jf::integer(c[0], at[0], kMin, kMax),
                            jf::integer(c[1], at[1], kMin, kMax)};
         const auto v = jf::integer(c[2], at[2], -100, 100);
-        if (v != kEditOccupied && v != kEditFree) jf::fail(at[2], "must be 100 or -100");
+        if (v != kEditOccupied && v != kEditFree && v != kEditUnknown)
+            jf::fail(at[2], "must be 100, -100 or -1 (forced unknown)");
         if (s.edits.get(wc) != kEditNone) jf::fail(at, "repeats an earlier cell");
         s.edits.set(wc, static_cast<int>(v));
     }

@@ -11,7 +11,8 @@ EditLayer::EditLayer(double resolution) : m_resolution(resolution) {
 
 void EditLayer::set(const WorldCell& w, int value) {
     if (!isValidEdit(value))
-        throw EditError("edit value " + std::to_string(value) + " is not one of 0, 100, -100");
+        throw EditError("edit value " + std::to_string(value) + " is not one of " +
+                        std::string(kEditValuesText));
     if (value == kEditNone)
         m_cells.erase(w);
     else
@@ -32,7 +33,7 @@ EditLayer EditLayer::fromGrid(const OccupancyGrid& u) {
         if (!isValidEdit(d[i]))
             throw EditError("edit value " + std::to_string(d[i]) + " at cell (" +
                             std::to_string(c.x) + ", " + std::to_string(c.y) + ") index " +
-                            std::to_string(i) + " is not one of 0, 100, -100");
+                            std::to_string(i) + " is not one of " + std::string(kEditValuesText));
         layer.m_cells[u.info().toWorldCell(c)] = d[i];
     }
     return layer;

@@ -11,7 +11,7 @@
 
 namespace augmap {
 
-// Raised for an edit value other than 0 / 100 / -100, or a geometry that does not fit.
+// Raised for an edit value other than 0 / 100 / -100 / -1, or a geometry that does not fit.
 class EditError : public std::invalid_argument {
 public:
     using std::invalid_argument::invalid_argument;
@@ -25,8 +25,8 @@ struct EditChange {
 };
 
 // The operator's edit layer U, sparse and anchored in world coordinates: it holds 100 / -100
-// only where the operator acted, keyed by the world-lattice cell, so it survives any growth or
-// origin shift of the robot map.
+// (or -1, forced unknown) only where the operator acted, keyed by the world-lattice cell, so it
+// survives any growth or origin shift of the robot map.
 class EditLayer {
 public:
     explicit EditLayer(double resolution = 0.05);
@@ -44,8 +44,8 @@ public:
         return m_cells;
     }
 
-    // A paper-style full U array: every non-zero cell becomes an edit. Throws EditError naming
-    // the first cell whose value is not 0 / 100 / -100.
+    // A paper-style full U array: every non-zero cell becomes an edit (-1: forced unknown).
+    // Throws EditError naming the first cell whose value is not 0 / 100 / -100 / -1.
     static EditLayer fromGrid(const OccupancyGrid& u);
     // U laid out in the geometry `info` (same resolution), 0 where no edit; edits outside are
     // left out of the array but kept in the layer.

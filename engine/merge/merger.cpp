@@ -72,8 +72,8 @@ void Merger::applyChanges(std::span<const EditChange> changes, double resolution
         throw EditError("edit changes at a resolution different from the edit layer's");
     for (const auto& c : changes) {
         if (!isValidEdit(c.value))
-            throw EditError("edit value " + std::to_string(c.value) +
-                            " is not one of 0, 100, -100");
+            throw EditError("edit value " + std::to_string(c.value) + " is not one of " +
+                            std::string(kEditValuesText));
     }
     for (const auto& c : changes) m_edits->apply(c);
     m_placed.reset();

@@ -29,6 +29,42 @@ private slots:
         QCOMPARE(m.layer().get({1, 1}), std::int8_t(-100));
         QVERIFY(!m.canRedo());
     }
+    // Defect 7: keepout strokes share the edit layer's history, so Undo / Redo reach them.
+    void sharedHistoryUndoesBothLayersInOrder() {
+        EditLayerModel edits, keepout;
+        keepout.shareHistoryWith(&edits);
+        QSignalSpy editsChanged(&edits, &EditLayerModel::changed);
+        edits.setCell({0, 0}, 100);
+        keepout.beginStroke();
+        keepout.setCell({1, 1}, 100);
+        keepout.setCell({2, 1}, 100);
+        keepout.endStroke();
+        edits.setCell({3, 3}, -1);
+        QVERIFY(edits.canUndo() && keepout.canUndo());
+        QVERIFY(editsChanged.count() >= 3);  // the edit layer's canUndo binding follows keepout
+        edits.undo();
+        QCOMPARE(edits.layer().get({3, 3}), std::int8_t(0));
+        QCOMPARE(keepout.count(), 2);
+        edits.undo();  // the keepout stroke, from the edit layer's Undo
+        QCOMPARE(keepout.count(), 0);
+        QCOMPARE(edits.count(), 1);
+        QVERIFY(edits.canRedo() && keepout.canRedo());
+        edits.redo();
+        QCOMPARE(keepout.count(), 2);
+        keepout.undo();
+        edits.undo();
+        QCOMPARE(edits.count(), 0);
+        QVERIFY(!edits.canUndo() && !keepout.canUndo());
+        keepout.redo();
+        QCOMPARE(edits.count(), 1);
+        // A new map for the zone drops only its own steps.
+        keepout.setCell({9, 9}, 100);
+        keepout.reset(0.05);
+        QVERIFY(edits.canUndo());
+        edits.undo();
+        QCOMPARE(edits.count(), 0);
+        QVERIFY(!edits.canUndo());
+    }
     void newEditClearsRedo() {
         EditLayerModel m;
         m.setCell({0, 0}, 100);

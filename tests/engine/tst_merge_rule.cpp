@@ -1,6 +1,7 @@
 // Table I exhaustively: every robot value g in -1..100 with every edit u in {0, 100, -100}.
 #include <QtTest>
 
+#include "merge/edit_layer.h"
 #include "merge/merge_rule.h"
 
 using namespace augmap;
@@ -67,6 +68,18 @@ private slots:
             }
         }
         QCOMPARE(checked, 102 * 3);
+    }
+    // augmap's extension of Table I (DESIGN.md): u = -1 forces the cell unknown, m = h = -1.
+    void forcedUnknownRow() {
+        QVERIFY(isValidEdit(kEditUnknown));
+        for (int g = -1; g <= 100; ++g)
+            QVERIFY2(mergeCell(g, -1) == (MergedCell{-1, -1}), qPrintable(QString::number(g)));
+        EditLayer u(0.05);
+        u.set({3, 4}, -1);
+        QCOMPARE(u.get({3, 4}), kEditUnknown);
+        OccupancyGrid grid({0.05, 0.0, 0.0, 2, 1}, 0);
+        grid.set(1, 0, -1);
+        QCOMPARE(EditLayer::fromGrid(grid).get(grid.info().toWorldCell({1, 0})), kEditUnknown);
     }
     void thresholdBoundary() {
         QCOMPARE(mergeCell(59, 0).h, std::int8_t(0));

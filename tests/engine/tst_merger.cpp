@@ -121,7 +121,7 @@ private slots:
     void rejectsBadEditValues() {
         EditLayer u(0.05);
         QVERIFY_THROWS_EXCEPTION(EditError, u.set({0, 0}, 50));
-        QVERIFY_THROWS_EXCEPTION(EditError, u.set({0, 0}, -1));
+        QVERIFY_THROWS_EXCEPTION(EditError, u.set({0, 0}, -2));  // -1 is forced unknown
         OccupancyGrid grid(GridInfo{0.05, 0, 0, 4, 4}, 0);
         grid.set(2, 3, 42);
         try {

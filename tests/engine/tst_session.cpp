@@ -23,6 +23,7 @@ Session sample() {
     s.edits.set({-5, 7}, kEditOccupied);
     s.edits.set({1LL << 40, -(1LL << 40)}, kEditFree);
     s.edits.set({0, 0}, kEditFree);
+    s.edits.set({3, -4}, kEditUnknown);  // forced unknown survives a round trip
     s.trajectory = {{0.0, {0.0, 0.0, 0.0}},
                     {0.1, {0.1234567890123, -2.5, 3.14159}},
                     {1e9 + 0.123, {-1e-9, 1e6, -0.5}}};
@@ -98,10 +99,10 @@ private slots:
         QVERIFY_ERROR(j.dump(), "robot_map.height must be a whole number");
         j = good;
         j["edits"]["cells"][0][2] = 50;
-        QVERIFY_ERROR(j.dump(), "edits.cells[0][2] must be 100 or -100");
+        QVERIFY_ERROR(j.dump(), "edits.cells[0][2] must be 100, -100 or -1 (forced unknown)");
         j = good;
         j["edits"]["cells"].push_back(j["edits"]["cells"][0]);
-        QVERIFY_ERROR(j.dump(), "edits.cells[3] repeats an earlier cell");
+        QVERIFY_ERROR(j.dump(), "edits.cells[4] repeats an earlier cell");
         j = good;
         j["edits"]["resolution"] = 0.1;
         QVERIFY_ERROR(j.dump(), "edits.resolution differs from robot_map.resolution");
