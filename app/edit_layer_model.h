@@ -3,6 +3,7 @@
 #include <QtQml/qqmlregistration.h>
 #include <QObject>
 
+#include <memory>
 #include <unordered_set>
 #include <vector>
 
@@ -25,6 +26,12 @@ class EditLayerModel : public QObject {
 
 public:
     explicit EditLayerModel(QObject* parent = nullptr);
+    ~EditLayerModel() override;
+
+    // Joins `other`'s undo / redo history (the keepout zone with the edit layer): from then on
+    // undo and redo on either model step back and forth through the strokes of both, in the
+    // order they were made, and canUndo / canRedo are the same on both.
+    void shareHistoryWith(EditLayerModel* other);
 
     const EditLayer& layer() const { return m_layer; }
     // Starts a new empty layer at `resolution` (a new map); clears history.
@@ -47,8 +54,8 @@ public:
     int count() const { return static_cast<int>(m_layer.size()); }
     // Cells whose edit differs from what the merger was last sent (the one "unsent" count).
     int pendingCount() const { return static_cast<int>(m_unsent.size()); }
-    bool canUndo() const { return !m_undo.empty(); }
-    bool canRedo() const { return !m_redo.empty(); }
+    bool canUndo() const { return !m_history->undo.empty(); }
+    bool canRedo() const { return !m_history->redo.empty(); }
     // Increases with every change of the layer.
     quint64 revision() const { return m_revision; }
 
@@ -71,15 +78,30 @@ private:
         std::int8_t after;
     };
     using Stroke = std::vector<CellChange>;
+    // The undo / redo stacks, shared by the models of one history; each step names its model.
+    struct Step {
+        EditLayerModel* model;
+        Stroke stroke;
+    };
+    struct History {
+        std::vector<Step> undo, redo;
+        std::vector<EditLayerModel*> models;
+    };
     void replay(const Stroke& s, bool forward);
     void finishChange(const std::vector<WorldCell>& cells);
     // Sets w in the layer and keeps m_unsent in step with it.
     void store(const WorldCell& w, int value);
+    // Pushes a finished stroke of this model and drops the redo steps.
+    void pushUndo(Stroke s);
+    // Drops this model's steps from the history.
+    void forgetSteps();
+    // Emits changed() on every model of the history (their canUndo / canRedo follow).
+    void historyChanged();
 
     EditLayer m_layer;
     EditLayer m_sent;
     std::unordered_set<WorldCell, WorldCellHash> m_unsent;  // cells where m_layer != m_sent
-    std::vector<Stroke> m_undo, m_redo;
+    std::shared_ptr<History> m_history;
     Stroke m_stroke;
     std::vector<WorldCell> m_stroke_cells;
     bool m_in_stroke = false;

@@ -64,6 +64,7 @@ SessionController::SessionController(QObject* parent)
 #ifdef AUGMAP_WITH_ROS1
     registerRos1Source();  // SourceSpec::Kind::Ros1 (connectRos, a restored crash journal)
 #endif
+    m_keepout.shareHistoryWith(&m_edits);  // Undo steps back through keepout strokes too
     m_spec.scenario_dirs =
         defaultScenarioDirs(QCoreApplication::applicationDirPath().toStdString());
     connect(&m_run, &RunControl::snapshotArrived, this, &SessionController::onSnapshot);
