@@ -70,8 +70,10 @@ std::int64_t integer(const json& v, const std::string& field, std::int64_t lo, s
 
 // Yaw of a quaternion (x, y, z, w); exact inverse of yawQuaternion for planar rotations.
 double yawOf(const json& q, const std::string& field) {
-    const double x = numberAt(q, field, "x"), y = numberAt(q, field, "y");
-    const double z = numberAt(q, field, "z"), w = numberAt(q, field, "w");
+    if (!q.is_object()) fail(field, "is not an object");
+    // Members left out read as the identity's (a hand-written {"w": 1} is fine).
+    const double x = optionalNumber(q, "x", 0.0), y = optionalNumber(q, "y", 0.0);
+    const double z = optionalNumber(q, "z", 0.0), w = optionalNumber(q, "w", 1.0);
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !std::isfinite(w))
         fail(field, "is not a finite quaternion");
     if (x == 0.0 && y == 0.0) {

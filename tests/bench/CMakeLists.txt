@@ -17,3 +17,8 @@ if(AUGMAP_BUILD_APP)
     add_executable(bench_snapshots bench_snapshots.cpp)
     target_link_libraries(bench_snapshots PRIVATE augmap_core augmap_warnings)
 endif()
+
+if(AUGMAP_BUILD_APP)
+    add_executable(bench_rosbridge bench_rosbridge.cpp)
+    target_link_libraries(bench_rosbridge PRIVATE augmap_rosbridge Qt6::Core augmap_warnings)
+endif()

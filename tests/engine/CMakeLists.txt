@@ -18,3 +18,4 @@ augmap_add_test(tst_live_source LABEL engine SOURCES tst_live_source.cpp LIBS au
 augmap_add_test(tst_map_accuracy LABEL engine SOURCES tst_map_accuracy.cpp LIBS augmap_engine)
 augmap_add_test(tst_edit_tools LABEL engine SOURCES tst_edit_tools.cpp LIBS augmap_engine)
 augmap_add_test(tst_edit_script LABEL engine SOURCES tst_edit_script.cpp LIBS augmap_engine)
+augmap_add_test(tst_ros_messages LABEL engine SOURCES tst_ros_messages.cpp LIBS augmap_engine)

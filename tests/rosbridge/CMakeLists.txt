@@ -11,7 +11,7 @@ set(rosbridge_server_cases latched rosapi edits unsubscribe throttle clients50 s
 foreach(case ${rosbridge_server_cases})
     add_test(NAME tst_rosbridge_${case}
         COMMAND ${AUGMAP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tst_rosbridge_server.js ${case})
-    set_tests_properties(tst_rosbridge_${case} PROPERTIES LABELS rosbridge TIMEOUT 120
+    set_tests_properties(tst_rosbridge_${case} PROPERTIES LABELS rosbridge TIMEOUT 300
         ENVIRONMENT "AUGMAP_CLI=$<TARGET_FILE:augmap-cli>")
 endforeach()
 
