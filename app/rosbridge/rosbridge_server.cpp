@@ -288,6 +288,7 @@ private:
         if (s.throttle_ms == 0 || !s.sent_once || now - s.last_sent >= period) {
             s.sent_once = true;
             s.last_sent = now;
+            s.held.clear();  // older than `out` (a late timer must not send them after it)
             send(c, s, *out);
             return;
         }

@@ -188,7 +188,11 @@ const cases = {
     const s = await serve('throttle', ['--speed', '4']);
     const ros = await L.connectRos(s.url);
     const slow = [], fast = [];
-    mapTopic(ros, '/map_to_unity', { throttle_rate: 1000, queue_length: 1 }).subscribe(() => slow.push(Date.now()));
+    const seqs = [];
+    mapTopic(ros, '/map_to_unity', { throttle_rate: 1000, queue_length: 1 }).subscribe(m => {
+      slow.push(Date.now());
+      seqs.push(m.header.seq);
+    });
     // The unthrottled one counts frames without parsing them (keeps this event loop free).
     const ws = new L.WebSocket(s.url);
     ws.on('open', () => ws.send(JSON.stringify({ op: 'subscribe', id: 'all', topic: '/map_to_unity' })));
@@ -201,20 +205,25 @@ const cases = {
     assert.ok(slow.length < fast.length / 2, slow.length + ' throttled against ' + fast.length);
     const mean = (slow[slow.length - 1] - slow[0]) / (slow.length - 1);
     assert.ok(mean >= 700, 'mean interval ' + mean + ' ms');
+    for (let i = 1; i < seqs.length; ++i)
+      assert.ok(seqs[i] > seqs[i - 1], 'throttled maps in order, newest kept: ' + seqs);
     await s.stop();
   },
 
-  // 50 roslibjs clients at once, each getting maps and answers.
+  // 50 roslibjs clients at once, each getting maps, odometry and answers. Maps in CBOR every 3 s
+  // per client, so that this one Node process can decode 50 streams on a loaded machine (the
+  // server drops old maps for whoever lags).
   async clients50() {
-    const s = await serve('clients50', ['--speed', '2']);
+    const s = await serve('clients50', ['--speed', '1']);
     const rs = await Promise.all(Array.from({ length: 50 }, () => L.connectRos(s.url)));
-    const counts = rs.map(() => 0);
-    // Half JSON, half CBOR, throttled to 1 Hz, so that this one Node process can decode 50 streams
-    // of maps on a loaded machine (the server drops old maps for whoever lags).
-    rs.forEach((ros, i) => mapTopic(ros, '/map', { throttle_rate: 1000, compression: i % 2 ? 'cbor' : 'none' })
-      .subscribe(() => ++counts[i]));
-    await L.withTimeout((async () => { while (counts.some(c => c < 2)) await sleep(50); })(), 60000,
-                        'two maps on each of 50 clients: ' + counts);
+    const maps = rs.map(() => 0), odom = rs.map(() => 0);
+    rs.forEach((ros, i) => {
+      mapTopic(ros, '/map_to_unity', { throttle_rate: 3000, compression: 'cbor' }).subscribe(() => ++maps[i]);
+      new ROSLIB.Topic({ ros, name: '/odom', messageType: 'nav_msgs/Odometry' }).subscribe(() => ++odom[i]);
+    });
+    await L.withTimeout((async () => {
+      while (maps.some(c => c < 2) || odom.some(c => c < 10)) await sleep(50);
+    })(), 90000, 'two maps and ten odometry messages on each of 50 clients: ' + maps + ' / ' + odom);
     const topics = await Promise.all(rs.map(ros => new Promise((res, rej) => ros.getTopics(res, rej))));
     assert.ok(topics.every(t => t.topics.includes('/map')));
     await s.stop();
