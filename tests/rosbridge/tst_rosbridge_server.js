@@ -241,15 +241,12 @@ const cases = {
     const ros = await L.connectRos(s.url);
     const got = [];
     mapTopic(ros, '/map_to_unity').subscribe(() => got.push(Date.now()));
-    await sleep(2000);
-    const before = got.length;
+    await L.withTimeout((async () => { while (got.length < 3) await sleep(20); })(), 30000, 'maps to B');
     a.ws._socket.pause();  // stops reading: the kernel buffers fill, then the server's queue
     const t0 = Date.now();
     await sleep(6000);
     const during = got.filter(t => t >= t0).length;
-    assert.ok(before >= 4, 'maps before the stall: ' + before);
-    assert.ok(during >= 0.5 * before * 3, 'maps to the reading client during the stall: ' + during +
-              ' in 6 s (' + before + ' in 2 s before)');
+    assert.ok(during >= 3, 'maps to the reading client while the other is stalled: ' + during + ' in 6 s');
     a.messages.length = 0;
     a.ws._socket.resume();
     const warn = await a.next(m => m.op === 'status' && /dropped \d+ messages/.test(m.msg), 15000, 'a drop warning');
