@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake pkg-config ninja-build
+  build-essential cmake pkg-config ninja-build ccache
   zlib1g-dev libeigen3-dev libopencv-dev
   nlohmann-json3-dev libyaml-cpp-dev
   libceres-dev

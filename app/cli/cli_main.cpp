@@ -42,6 +42,7 @@ constexpr const char* kUsage =
     "      /map (latched), reconnects when the link drops; ends on Ctrl+C or after S seconds\n"
     "      without a reading, and writes DIR as above.\n"
     "  augmap-cli ros [--out DIR] [--master URI] [--name NODE] [--wait S] [NAME:=VALUE]...\n"
+    "                 [--rosbridge-listen [ADDRESS:]PORT]\n"
     "      A ROS 1 node (ROS_MASTER_URI) mapping a live robot: /scan, tf odom -> base_link (or\n"
     "      /odom) in; /map (M, latched), /map_metadata, /map_to_unity (H), /map_robot (G), tf\n"
     "      map -> odom out; edits in on /Edited_map. slam_gmapping's ~parameters and ROS\n"

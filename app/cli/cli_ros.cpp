@@ -11,6 +11,9 @@
 #include <vector>
 
 #include "cli_args.h"
+#ifdef AUGMAP_WITH_ROSBRIDGE
+#include "cli_rosbridge.h"
+#endif
 #include "cli_run.h"
 #include "core/process_stats.h"
 #include "ros1_link.h"
@@ -44,8 +47,12 @@ int runRos(int argc, char** argv) {
         else
             ours.push_back(argv[i]);
     }
-    const Args args(static_cast<int>(ours.size()), ours.data(), 2,
-                    {"out", "master", "name", "wait"}, {"quiet"});
+    std::vector<std::string> value_options = {"out", "master", "name", "wait"};
+#ifdef AUGMAP_WITH_ROSBRIDGE
+    const std::vector<std::string> bridge = rosbridgeServerOptions();
+    value_options.insert(value_options.end(), bridge.begin(), bridge.end());
+#endif
+    const Args args(static_cast<int>(ours.size()), ours.data(), 2, value_options, {"quiet"});
     ros1::NodeOptions opts;
     opts.node_name = args.value("name").value_or("augmap");
     opts.master_uri = args.value("master").value_or("");
@@ -67,6 +74,13 @@ int runRos(int argc, char** argv) {
         throw RunFailure(e.what());
     }
     std::unique_ptr<MappingPipeline> pipeline = makeRos1Pipeline(session);
+#ifdef AUGMAP_WITH_ROSBRIDGE
+    // Web and Unity clients beside ROS: the maps and /Edited_map; the robot's own stream is on
+    // ROS already, so it is not relayed.
+    const std::shared_ptr<RosbridgeServer> bridge_server =
+        startRosbridgeServer(args, /*relay_stream=*/false);
+    if (bridge_server) pipeline->addLink(bridge_server);
+#endif
     if (!quiet)
         std::fprintf(stderr,
                      "augmap ROS node %s: %s -> /map, /map_to_unity, /map_robot, tf %s -> %s; "
