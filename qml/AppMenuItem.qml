@@ -1,6 +1,5 @@
 import QtQuick
 import QtQuick.Controls
-import QtQuick.Controls.impl
 
 // A menu item that shows its action's shortcut right-aligned, greyed like the label when
 // disabled.
@@ -14,15 +13,12 @@ MenuItem {
                    + (arrow && subMenu ? arrow.width + spacing : 0)
     contentItem: Item {
         implicitHeight: label.implicitHeight
-        IconLabel {
+        Label {
             id: label
             anchors.left: parent.left
             anchors.leftMargin: !item.mirrored ? (item.indicator ? item.indicator.width + item.spacing : 0) : 0
             anchors.verticalCenter: parent.verticalCenter
-            spacing: item.spacing
-            display: item.display
-            icon: item.icon
-            text: item.text
+            text: item.text.replace(/&(?!&)/, "")
             font: item.font
             color: item.palette.windowText
             opacity: item.enabled ? 1 : 0.4

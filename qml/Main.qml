@@ -44,7 +44,11 @@ ApplicationWindow {
         onSaveAsRequested: window.askSaveSession(false)
         onExportRequested: kind => window.askExport(kind)
         onQuitRequested: window.close()
-        onPlotsRequested: { plotsWindow.show(); plotsWindow.raise(); }
+        onPlotsRequested: {
+            plotsLoader.active = true;
+            plotsLoader.item.show();
+            plotsLoader.item.raise();
+        }
     }
 
     Component.onCompleted: {
@@ -329,10 +333,11 @@ ApplicationWindow {
         objectName: "quitDialog"
         title: qsTr("Save the session before quitting?")
         anchors.centerIn: parent
+        width: 560
         modal: true
         standardButtons: Dialog.Save | Dialog.Discard | Dialog.Cancel
         Label {
-            width: Math.min(520, window.width - 80)
+            width: 520
             wrapMode: Text.Wrap
             text: qsTr("%1 edits (%2 not sent to the merger) are not saved in a session file. Without saving they are lost.")
                   .arg(sessionController.editLayer.count).arg(sessionController.editLayer.pendingCount)
@@ -351,10 +356,14 @@ ApplicationWindow {
         }
     }
 
-    PlotsWindow {
-        id: plotsWindow
-        status: sessionController.status
-        particles: sessionController.status.particles
+    // Made on first use: the charts cost start-up time and memory when nobody looks at them.
+    Loader {
+        id: plotsLoader
+        active: false
+        sourceComponent: PlotsWindow {
+            status: sessionController.status
+            particles: sessionController.status.particles
+        }
     }
 
     Dialog {

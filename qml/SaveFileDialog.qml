@@ -49,7 +49,8 @@ Dialog {
     function existsInListing(path) {
         const dir = path.substring(0, path.lastIndexOf("/"));
         if (dir !== folder.replace(/\/$/, "")) return false;
-        return files.indexOf("file://" + path) >= 0;
+        const files = listingLoader.item ? listingLoader.item.files : null;
+        return files !== null && files.indexOf("file://" + path) >= 0;
     }
     function trySave() {
         if (!saveButton.enabled) return;
@@ -66,14 +67,6 @@ Dialog {
         folder = p.substring(0, p.lastIndexOf("/"));
         close();
         fileChosen(p);
-    }
-
-    FolderListModel {
-        id: files
-        folder: dialog.folder.length > 0 ? "file://" + dialog.folder : ""
-        showDirsFirst: true
-        showDotAndDotDot: false
-        nameFilters: dialog.defaultSuffix.length > 0 ? ["*." + dialog.defaultSuffix] : ["*"]
     }
 
     contentItem: ColumnLayout {
@@ -101,24 +94,35 @@ Dialog {
             Layout.fillWidth: true
             Layout.fillHeight: true
             padding: 1
-            ListView {
-                id: listing
+            // Made while the dialog is open only: no folder scanning thread before.
+            Loader {
+                id: listingLoader
                 anchors.fill: parent
-                clip: true
-                model: files
-                ScrollBar.vertical: ScrollBar {}
-                delegate: ItemDelegate {
-                    required property string fileName
-                    required property string filePath
-                    required property bool fileIsDir
-                    width: ListView.view.width
-                    text: fileIsDir ? fileName + "/" : fileName
-                    font.bold: fileIsDir
-                    onClicked: {
-                        if (fileIsDir) dialog.folder = filePath;
-                        else pathField.text = filePath;
+                active: dialog.visible
+                sourceComponent: ListView {
+                    readonly property alias files: files
+                    clip: true
+                    model: FolderListModel {
+                        id: files
+                        folder: dialog.folder.length > 0 ? "file://" + dialog.folder : ""
+                        showDirsFirst: true
+                        showDotAndDotDot: false
+                        nameFilters: dialog.defaultSuffix.length > 0 ? ["*." + dialog.defaultSuffix] : ["*"]
                     }
-                    onDoubleClicked: if (!fileIsDir) { pathField.text = filePath; dialog.trySave(); }
+                    ScrollBar.vertical: ScrollBar {}
+                    delegate: ItemDelegate {
+                        required property string fileName
+                        required property string filePath
+                        required property bool fileIsDir
+                        width: ListView.view.width
+                        text: fileIsDir ? fileName + "/" : fileName
+                        font.bold: fileIsDir
+                        onClicked: {
+                            if (fileIsDir) dialog.folder = filePath;
+                            else pathField.text = filePath;
+                        }
+                        onDoubleClicked: if (!fileIsDir) { pathField.text = filePath; dialog.trySave(); }
+                    }
                 }
             }
         }

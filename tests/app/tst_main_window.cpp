@@ -227,6 +227,13 @@ private slots:
             withShortcut += !keys.isEmpty();
         }
         QVERIFY2(withShortcut >= 20, qPrintable(QString::number(withShortcut)));
+        if (qEnvironmentVariableIsSet("AUGMAP_SHOT")) {  // a look at a menu, for the eye
+            for (QObject* m : m_window->findChildren<QObject*>())
+                if (m->inherits("QQuickMenu") && m->property("title").toString() == "&View")
+                    QMetaObject::invokeMethod(m, "open");
+            QTest::qWait(300);
+            m_window->grabWindow().save(qEnvironmentVariable("AUGMAP_SHOT") + ".menu.png");
+        }
     }
 
     // The view mode is an enum of the session, and the view follows it.

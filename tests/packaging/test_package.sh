@@ -70,6 +70,7 @@ expected=(
     /usr/share/metainfo/io.github.augmap.augmap.metainfo.xml
     /usr/share/icons/hicolor/scalable/apps/augmap.svg
     /usr/share/icons/hicolor/256x256/apps/augmap.png
+    /usr/share/doc/augmap/copyright
 )
 for s in "$SRC"/resources/scenarios/*.json; do
     expected+=("/usr/share/augmap/scenarios/$(basename "$s")")
@@ -83,7 +84,7 @@ for b in augmap augmap-cli; do
 done
 # Nothing outside the expected folders: a static library, a header or a /usr/local path
 # would mean a stray install() rule. Update this list if a new kind of file is meant to ship.
-unexpected=$(grep -vE '^/usr(/bin(/augmap|/augmap-cli)?|/share(/applications(/augmap\.desktop)?|/metainfo(/io\.github\.augmap\.augmap\.metainfo\.xml)?|/icons(/hicolor(/scalable(/apps(/augmap\.svg)?)?|/256x256(/apps(/augmap\.png)?)?)?)?|/augmap(/scenarios(/.*\.json|/[^/]+)?)?)?)?$' \
+unexpected=$(grep -vE '^/usr(/bin(/augmap|/augmap-cli)?|/share(/applications(/augmap\.desktop)?|/metainfo(/io\.github\.augmap\.augmap\.metainfo\.xml)?|/icons(/hicolor(/scalable(/apps(/augmap\.svg)?)?|/256x256(/apps(/augmap\.png)?)?)?)?|/augmap(/scenarios(/.*\.json|/[^/]+)?)?|/doc(/augmap(/copyright)?)?)?)?$' \
     "$WORK/paths.txt" || true)
 [ -z "$unexpected" ] || check_fail "unexpected files in the .deb (stray install() rule?):
 $unexpected"
