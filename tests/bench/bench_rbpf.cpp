@@ -7,6 +7,7 @@
 // evaluated on the scans paired by identical range content: ATE after a rigid fit and relative
 // errors over pose pairs within 5 m.
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -49,10 +50,11 @@ void writePng(const OccupancyGrid& g, const std::string& path) {
 }
 
 [[noreturn]] void usage() {
-    std::fprintf(stderr,
-                 "usage: bench_rbpf [--log PATH] [--reference PATH] [--threads N] [--seed S]\n"
-                 "                  [--max-scans K] [--param name=value ...] [--png OUT.png]\n"
-                 "                  [--fov RAD] [--dump ERRORS.txt] [--list-params]\n");
+    std::fprintf(
+        stderr,
+        "usage: bench_rbpf [--log PATH] [--reference PATH] [--threads N] [--seed S]\n"
+        "                  [--max-scans K] [--param name=value ...] [--png OUT.png]\n"
+        "                  [--fov RAD] [--dump ERRORS.txt] [--neff TRACE.txt] [--list-params]\n");
     std::exit(2);
 }
 
@@ -62,7 +64,7 @@ int main(int argc, char** argv) {
     augmap::keepLargeBlocksInHeap();
     std::string log = std::string(AUGMAP_SHARED_DATA) + "/mit-csail/mit-csail.clf.gz";
     std::string reference = std::string(AUGMAP_SHARED_DATA) + "/mit-csail/csail-corrected.log.gz";
-    std::string png, dump;
+    std::string png, dump, neff_trace;
     GMappingParams params;
     RbpfOptions opts;
     CarmenOptions copts;
@@ -86,6 +88,8 @@ int main(int argc, char** argv) {
                 max_scans = std::stoull(value());
             } else if (a == "--dump") {
                 dump = value();
+            } else if (a == "--neff") {
+                neff_trace = value();
             } else if (a == "--png") {
                 png = value();
             } else if (a == "--fov") {
@@ -109,11 +113,21 @@ int main(int argc, char** argv) {
         std::vector<LaserScan> scans_for_eval;
         const bool evaluate = !reference.empty();
         std::size_t scans = 0;
+        struct NeffPoint {
+            double stamp, neff;
+            bool resampled;
+        };
+        std::vector<NeffPoint> neff;
         const auto t0 = std::chrono::steady_clock::now();
         const double cpu0 = processCpuSeconds();
         while (auto r = src.next()) {
             if (auto* s = std::get_if<LaserScan>(&*r)) {
-                mapper.addScan(*s);
+                const int resamples = mapper.health().resamples;
+                if (mapper.addScan(*s)) {
+                    // Neff after the weight update, and whether the update resampled.
+                    const MapperHealth h = mapper.health();
+                    neff.push_back({s->stamp, h.neff, h.resamples > resamples});
+                }
                 if (evaluate) {
                     LaserScan keep;
                     keep.ranges = std::move(s->ranges);
@@ -145,6 +159,23 @@ int main(int argc, char** argv) {
             g.width(), g.height(), mapper.distinctTiles(),
             static_cast<double>(mapper.mapBytes()) / (1024.0 * 1024.0),
             mapper.particleTiles(mapper.bestParticle()));
+        if (!neff.empty()) {
+            double lo = neff.front().neff, sum = 0.0;
+            for (const NeffPoint& q : neff) {
+                lo = std::min(lo, q.neff);
+                sum += q.neff;
+            }
+            std::printf("neff           lowest %.2f, mean %.2f over %zu updates\n", lo,
+                        sum / static_cast<double>(neff.size()), neff.size());
+        }
+        if (!neff_trace.empty()) {
+            std::FILE* f = std::fopen(neff_trace.c_str(), "w");
+            if (!f) throw std::runtime_error("cannot write " + neff_trace);
+            std::fprintf(f, "# stamp neff resampled\n");
+            for (const NeffPoint& q : neff)
+                std::fprintf(f, "%.6f %.4f %d\n", q.stamp, q.neff, q.resampled ? 1 : 0);
+            std::fclose(f);
+        }
 
         if (evaluate) {
             const std::vector<LaserScan> ref = readCarmenScans(reference, copts);

@@ -294,8 +294,8 @@ private slots:
         // lab-slip with a drifting gyro (bias 0.03 rad/s: 2.7 rad over the tour if integrated
         // raw). The odometry alone misses the 56 deg spin; the raw gyro alone drifts; the
         // fused rotation (gyro, its bias learnt against the odometry while the wheels report
-        // no turn) must be no worse than either, here and with the default small bias.
-        for (const double bias : {0.03, 0.0005}) {
+        // no turn) must be no worse than either. (imuRemovesSlipGhost has the default bias.)
+        for (const double bias : {0.03}) {
             Scenario slip = shippedScenario("lab-slip");
             slip.imu = ImuConfig{};
             slip.imu.bias = bias;
@@ -314,7 +314,7 @@ private slots:
             QVERIFY(f.max_heading_error < 0.1);
             QVERIFY(f.ate < 0.06);
             // The learnt bias keeps the heading closer than the raw gyro does.
-            if (bias > 0.01) QVERIFY(f.max_heading_error < 0.75 * g.max_heading_error);
+            QVERIFY(f.max_heading_error < 0.75 * g.max_heading_error);
         }
     }
     void copyOnWriteTiles() {
