@@ -129,9 +129,12 @@ MapUpdate MappingPipeline::publish() {
         MergeResult mr = m_merger.merge(*m_g);
         // M goes back into the mapper when U changed or scans were integrated since it last did
         // (they may have worn the forced cells down).
-        // An emptied U goes back too: the mapper drops the edits it held.
-        if (m_edits_changed || (!mr.edited.empty() && integrated != m_mapover_updates)) {
+        // An emptied U goes back too, once: the mapper drops the edits it held.
+        const bool dropped = mr.edited.empty() && m_mapper_holds_edits && m_edits_changed;
+        if (dropped ||
+            (!mr.edited.empty() && (m_edits_changed || integrated != m_mapover_updates))) {
             m_mapper->mapOver(mr.m, mr.edited);
+            m_mapper_holds_edits = !mr.edited.empty();
             m_mapover_updates = integrated;
             m_maps_touched = true;
         }

@@ -126,6 +126,7 @@ private:
     std::shared_ptr<const OccupancyGrid> m_g, m_h, m_m;
     int m_g_updates = -1, m_mapover_updates = -1;
     bool m_maps_touched = false, m_edits_changed = true;
+    bool m_mapper_holds_edits = false;  // the last mapOver handed the mapper edited cells
     std::vector<TimedPose> m_prior_trajectory;
 };
 
