@@ -24,11 +24,14 @@ qt_add_qml_module(augmap_core
     RESOURCE_PREFIX /qt/qml
     OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/qml/Augmap/Core
     SOURCES
-        map_snapshot.h
+        map_snapshot.h map_snapshot_ref.h
+        map_camera.h map_camera.cpp
+        map_palette.h
         mapper_worker.h mapper_worker.cpp
         edit_layer_model.h edit_layer_model.cpp
         session_controller.h session_controller.cpp
         tile_image.h tile_image.cpp
+        tile_grid_nodes.h tile_grid_nodes.cpp
         tile_grid_item.h tile_grid_item.cpp
 )
 target_compile_features(augmap_core PUBLIC cxx_std_20)

@@ -14,6 +14,7 @@
 #include "edit_layer_model.h"
 #include "io/edit_journal.h"
 #include "map_snapshot.h"
+#include "map_snapshot_ref.h"
 #include "merge/merger.h"
 
 namespace augmap {
@@ -54,6 +55,8 @@ class SessionController : public QObject {
     Q_PROPERTY(double recall READ recall NOTIFY latestChanged)
     Q_PROPERTY(double freeAgreement READ freeAgreement NOTIFY latestChanged)
     Q_PROPERTY(bool viewIsLatest READ viewIsLatest NOTIFY viewSnapshotChanged)
+    // The snapshot shown in the view, for TileGridItem.snapshot.
+    Q_PROPERTY(augmap::MapSnapshotRef viewMap READ viewMap NOTIFY viewSnapshotChanged)
     // Edit revision that the newest merged map H carries.
     Q_PROPERTY(quint64 latestEditsRevision READ latestEditsRevision NOTIFY latestChanged)
     Q_PROPERTY(quint64 acknowledgedRevision READ acknowledgedRevision NOTIFY editsAcknowledged)
@@ -121,6 +124,7 @@ public:
 
     // The snapshot shown in the view (the last acquired one).
     MapSnapshotPtr viewSnapshot() const { return m_view; }
+    MapSnapshotRef viewMap() const { return MapSnapshotRef(m_view); }
     // The newest snapshot from the worker.
     MapSnapshotPtr latestSnapshot() const { return m_latest; }
     // Shows `s` as the newest snapshot of the current run (a loaded map, a benchmark).

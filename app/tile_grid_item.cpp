@@ -1,72 +1,27 @@
 #include "tile_grid_item.h"
 
-#include <QPainter>
+#include <QCursor>
 #include <QQuickWindow>
-#include <QSGFlatColorMaterial>
-#include <QSGGeometryNode>
 #include <QSGRendererInterface>
-#include <QSGSimpleTextureNode>
-#include <QSGTransformNode>
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
-#include "edit/edit_dispatch.h"
 #include "edit_layer_model.h"
 #include "grid/line_raster.h"
-#include "session_controller.h"
+#include "tile_grid_nodes.h"
 #include "tile_image.h"
 
 namespace augmap {
 
 namespace {
 
-// The nodes under the item's root, in a fixed order.
-enum ChildIndex { kMapTransform = 0, kGridLines = 1 };
-enum MapChild { kTileParent = 0, kTrajectory = 1, kScan = 2, kRobot = 3 };
-constexpr int kPreview = 2;  // root child: the drag tool's outline (GPU scene graph only)
+// Tiles coloured per frame beyond those in view, so the rest of the map is ready when the
+// operator pans or zooms out, without one long first frame.
+constexpr int kPrefetchTilesPerFrame = 8;
 
-const QColor kTrajectoryColour(255, 143, 0);
-const QColor kScanColour(0, 172, 193);  // cyan: never mistaken for deleted (red) cells
-const QColor kRobotColour(46, 125, 50);
-const QColor kGridLineColour(120, 144, 156, 110);
-const QColor kPreviewColour(255, 111, 0);
-
-QSGGeometryNode* makeGeometryNode(QSGGeometry::DrawingMode mode, QColor colour) {
-    auto* node = new QSGGeometryNode;
-    auto* geometry = new QSGGeometry(QSGGeometry::defaultAttributes_Point2D(), 0);
-    geometry->setDrawingMode(mode);
-    geometry->setLineWidth(1.5f);
-    node->setGeometry(geometry);
-    node->setFlag(QSGNode::OwnsGeometry);
-    auto* material = new QSGFlatColorMaterial;
-    material->setColor(colour);
-    node->setMaterial(material);
-    node->setFlag(QSGNode::OwnsMaterial);
-    return node;
-}
-
-// Gives an owning texture node a new texture and deletes the old one.
-void replaceTexture(QSGSimpleTextureNode* node, QSGTexture* texture) {
-    QSGTexture* old = node->texture();
-    node->setOwnsTexture(false);  // setTexture must not delete it while we swap
-    node->setTexture(texture);
-    node->setOwnsTexture(true);
-    delete old;
-}
-
-void setPoints(QSGGeometryNode* node, const std::vector<QPointF>& pts) {
-    QSGGeometry* g = node->geometry();
-    g->allocate(static_cast<int>(pts.size()));
-    QSGGeometry::Point2D* v = g->vertexDataAsPoint2D();
-    for (std::size_t i = 0; i < pts.size(); ++i)
-        v[i].set(static_cast<float>(pts[i].x()), static_cast<float>(pts[i].y()));
-    node->markDirty(QSGNode::DirtyGeometry);
-}
-
-}  // namespace
-
-static OperatorTool operatorTool(TileGridItem::Tool t) {
+OperatorTool operatorTool(TileGridItem::Tool t) {
     using T = TileGridItem::Tool;
     switch (t) {
         case T::Add:
@@ -83,61 +38,137 @@ static OperatorTool operatorTool(TileGridItem::Tool t) {
             return OperatorTool::Rect;
         case T::Erase:
             return OperatorTool::Erase;
-        case T::Revert:
         default:
             return OperatorTool::Revert;
     }
 }
 
-TileGridItem::TileGridItem(QQuickItem* parent) : QQuickItem(parent) {
+}  // namespace
+
+TileGridItem::TileGridItem(QQuickItem* parent)
+    : QQuickItem(parent), m_own_camera(new MapCamera(this)), m_camera(m_own_camera) {
     setFlag(ItemHasContents, true);
     setAcceptedMouseButtons(Qt::LeftButton | Qt::MiddleButton | Qt::RightButton);
     setAcceptHoverEvents(true);
     setActiveFocusOnTab(true);
     setClip(true);
+    connect(m_camera, &MapCamera::changed, this, &TileGridItem::onCameraChanged);
+    connect(this, &TileGridItem::layersVisibleChanged, this, [this] { update(); });
+    updateCursorShape();
 }
 
 TileGridItem::~TileGridItem() = default;  // the nodes belong to the scene graph
 
-void TileGridItem::clearTiles(QSGNode* tile_parent) {
-    while (QSGNode* n = tile_parent->firstChild()) {
-        tile_parent->removeChildNode(n);
-        delete n;  // and its texture
-    }
-    m_tiles.clear();
-}
-
 void TileGridItem::releaseResources() {
-    // The scene graph deletes our nodes (and their textures) with the window's resources.
-    m_tiles.clear();
-    m_map_transform = nullptr;
-    m_all_dirty = true;
+    // The scene graph deletes our nodes (and their textures) with the window's resources: the
+    // next frame makes every tile again.
+    m_new_geometry = true;
+    m_ready.clear();
+    std::fill(m_tile_dirty.begin(), m_tile_dirty.end(), 1);
 }
 
-EditLayerModel* TileGridItem::edits() const {
-    return m_session ? m_session->editLayer() : nullptr;
-}
-
-void TileGridItem::setSession(SessionController* s) {
-    if (m_session == s) return;
-    if (m_session) disconnect(m_session, nullptr, this, nullptr);
-    if (m_session && m_session->editLayer())
-        disconnect(m_session->editLayer(), nullptr, this, nullptr);
-    m_session = s;
-    if (s) {
-        connect(s, &SessionController::viewSnapshotChanged, this, &TileGridItem::onSnapshot);
-        connect(s->editLayer(), &EditLayerModel::cellsChanged, this, &TileGridItem::onEditCells);
-        connect(s->keepoutLayer(), &EditLayerModel::cellsChanged, this, &TileGridItem::onEditCells);
-        connect(s, &SessionController::poseCorrectionRequested, this, [this] { update(); });
+void TileGridItem::setSnapshot(const MapSnapshotRef& s) {
+    if (s == m_given) return;
+    m_given = s;
+    emit snapshotChanged();
+    if (m_dragging) {
+        m_snapshot_waiting = true;
+        return;
     }
-    emit sessionChanged();
-    onSnapshot();
+    show(s.get());
+}
+
+void TileGridItem::show(MapSnapshotPtr next) {
+    if (next == m_snapshot) return;
+    MapSnapshotPtr prev = std::move(m_snapshot);
+    m_snapshot = std::move(next);
+    m_known.reset();
+    if (!m_snapshot || !prev || !m_snapshot->merged->info().sameGeometry(prev->merged->info())) {
+        markAllTilesDirty();
+    } else {
+        // The tiles not shared with what we show (snapshots share their unchanged tiles).
+        const DirtyTiles changed = m_snapshot->merged->changedSince(prev->merged.get());
+        const DirtyTiles robot_changed = m_snapshot->robot->changedSince(prev->robot.get());
+        for (int ty = 0; ty < m_tiles_y; ++ty)
+            for (int tx = 0; tx < m_tiles_x; ++tx)
+                if (changed.isDirty(tx, ty) || robot_changed.isDirty(tx, ty))
+                    m_tile_dirty[static_cast<std::size_t>(ty) * m_tiles_x + tx] = 1;
+    }
+    if (m_snapshot && !m_camera->framed() && width() > 0 && height() > 0) resetView();
+    emit mapChanged();
+    redraw();
+}
+
+void TileGridItem::markAllTilesDirty() {
+    if (!m_snapshot) {
+        m_tiles_x = m_tiles_y = 0;
+        m_tile_dirty.clear();
+        m_ready.clear();
+        m_new_geometry = true;
+        return;
+    }
+    const GridInfo& info = m_snapshot->merged->info();
+    if (!info.sameGeometry(m_tile_geometry) || m_tile_dirty.empty()) {
+        m_tile_geometry = info;
+        m_tiles_x = (info.width + m_tile_size - 1) / m_tile_size;
+        m_tiles_y = (info.height + m_tile_size - 1) / m_tile_size;
+        m_new_geometry = true;
+        m_ready.clear();
+    }
+    m_tile_dirty.assign(static_cast<std::size_t>(m_tiles_x) * m_tiles_y, 1);
+}
+
+void TileGridItem::redraw() {
+    polish();
+    update();
+}
+
+void TileGridItem::setEditLayer(EditLayerModel* m) {
+    if (m_edits == m) return;
+    if (m_edits) disconnect(m_edits, nullptr, this, nullptr);
+    m_edits = m;
+    if (m) connect(m, &EditLayerModel::cellsChanged, this, &TileGridItem::onEditCells);
+    markAllTilesDirty();
+    emit layersChanged();
+    redraw();
+}
+
+void TileGridItem::setKeepoutLayer(EditLayerModel* m) {
+    if (m_keepout == m) return;
+    if (m_keepout) disconnect(m_keepout, nullptr, this, nullptr);
+    m_keepout = m;
+    if (m) connect(m, &EditLayerModel::cellsChanged, this, &TileGridItem::onEditCells);
+    markAllTilesDirty();
+    emit layersChanged();
+    redraw();
+}
+
+void TileGridItem::setCamera(MapCamera* c) {
+    if (!c) c = m_own_camera;
+    if (m_camera == c) return;
+    disconnect(m_camera, nullptr, this, nullptr);
+    m_camera = c;
+    connect(c, &MapCamera::changed, this, &TileGridItem::onCameraChanged);
+    emit cameraChanged();
+    onCameraChanged();
+}
+
+void TileGridItem::onCameraChanged() {
+    emit viewChanged();
+    if (m_hovering) updateCursor(m_hover_pos);  // the cell under a still pointer changed
+    redraw();
 }
 
 void TileGridItem::setTool(Tool t) {
     if (m_tool == t) return;
     m_tool = t;
+    if (t != Tool::Measure && m_measure) {
+        m_measure.reset();
+        emit measureChanged();
+    }
+    updateCursorShape();
     emit toolChanged();
+    update();
 }
 
 void TileGridItem::setBrushRadius(double r) {
@@ -145,78 +176,27 @@ void TileGridItem::setBrushRadius(double r) {
     if (r == m_brush_radius) return;
     m_brush_radius = r;
     emit toolChanged();
+    update();
 }
 
 void TileGridItem::setDisplayMode(DisplayMode m) {
     if (m == m_display_mode) return;
     m_display_mode = m;
-    m_all_dirty = true;  // every tile changes colour
+    markAllTilesDirty();  // every tile changes colour
     emit displayModeChanged();
-    update();
+    redraw();
 }
 
-void TileGridItem::setViewScale(double s) {
-    s = std::clamp(s, kMinScale, kMaxScale);
-    if (s == m_scale) return;
-    m_scale = s;
-    m_overlay_dirty = true;
-    emit viewChanged();
-    update();
-}
-
-void TileGridItem::setViewX(double x) {
-    if (x == m_view_x) return;
-    m_view_x = x;
-    emit viewChanged();
-    update();
-}
-
-void TileGridItem::setViewY(double y) {
-    if (y == m_view_y) return;
-    m_view_y = y;
-    emit viewChanged();
-    update();
-}
-
-void TileGridItem::onSnapshot() {
-    if (m_dragging) {
-        m_snapshot_waiting = true;
-        return;
-    }
-    MapSnapshotPtr next = m_session ? m_session->viewSnapshot() : nullptr;
-    if (next == m_snapshot) return;
-    MapSnapshotPtr prev = std::move(m_snapshot);
-    m_snapshot = std::move(next);
-    if (!m_snapshot) {
-        m_all_dirty = true;
-    } else if (!prev || !m_snapshot->merged->info().sameGeometry(prev->merged->info())) {
-        m_all_dirty = true;
-    } else if (!m_all_dirty) {
-        // The tiles not shared with what we show (snapshots share their unchanged tiles).
-        DirtyTiles changed = m_snapshot->merged->changedSince(prev->merged.get());
-        changed.unite(m_snapshot->robot->changedSince(prev->robot.get()));
-        if (changed.tileSize() != m_tile_size || changed.tilesX() != m_tiles_x ||
-            changed.tilesY() != m_tiles_y) {
-            m_all_dirty = true;
-        } else {
-            for (int ty = 0; ty < m_tiles_y; ++ty)
-                for (int tx = 0; tx < m_tiles_x; ++tx)
-                    if (changed.isDirty(tx, ty))
-                        m_tile_dirty[static_cast<std::size_t>(ty) * m_tiles_x + tx] = 1;
-        }
-    }
-    if (m_snapshot && !m_view_initialised && width() > 0 && height() > 0) resetView();
-    m_overlay_dirty = true;
-    emit mapChanged();
-    emit cursorChanged();
-    update();
+void TileGridItem::setShowEdits(bool on) {
+    if (on == m_show_edits) return;
+    m_show_edits = on;
+    markAllTilesDirty();
+    emit layersVisibleChanged();
+    redraw();
 }
 
 void TileGridItem::onEditCells(const std::vector<WorldCell>& cells) {
-    if (!m_snapshot || m_all_dirty || m_tile_dirty.empty()) {
-        update();
-        return;
-    }
+    if (!m_snapshot || m_tile_dirty.empty()) return;
     const GridInfo& info = m_snapshot->merged->info();
     for (const WorldCell& w : cells) {
         const CellIndex c = info.fromWorldCell(w);
@@ -224,73 +204,74 @@ void TileGridItem::onEditCells(const std::vector<WorldCell>& cells) {
         m_tile_dirty[static_cast<std::size_t>(c.y / m_tile_size) * m_tiles_x + c.x / m_tile_size] =
             1;
     }
-    emit cursorChanged();
-    update();
+    redraw();
+}
+
+QRectF TileGridItem::knownArea() const {
+    if (!m_snapshot) return {};
+    if (m_known) return *m_known;
+    const TiledGrid& g = *m_snapshot->robot;
+    const GridInfo& info = g.info();
+    int x0 = info.width, y0 = info.height, x1 = -1, y1 = -1;
+    for (int ty = 0; ty < g.tilesY(); ++ty)
+        for (int tx = 0; tx < g.tilesX(); ++tx) {
+            const CellRect r = g.tileRect(tx, ty);
+            const std::span<const std::int8_t> cells = g.tile(tx, ty);
+            const int w = r.width();
+            for (int row = 0; row < r.height(); ++row) {
+                const std::int8_t* p = cells.data() + static_cast<std::size_t>(row) * w;
+                int first = -1, last = -1;
+                for (int x = 0; x < w; ++x)
+                    if (p[x] >= 0) {
+                        if (first < 0) first = x;
+                        last = x;
+                    }
+                if (first < 0) continue;
+                x0 = std::min(x0, r.x0 + first);
+                x1 = std::max(x1, r.x0 + last);
+                y0 = std::min(y0, r.y0 + row);
+                y1 = std::max(y1, r.y0 + row);
+            }
+        }
+    if (x1 < 0) x0 = y0 = 0, x1 = info.width - 1, y1 = info.height - 1;
+    m_known = QRectF(info.origin_x + x0 * info.resolution, info.origin_y + y0 * info.resolution,
+                     (x1 - x0 + 1) * info.resolution, (y1 - y0 + 1) * info.resolution);
+    return *m_known;
 }
 
 void TileGridItem::resetView() {
     if (!m_snapshot || width() <= 0 || height() <= 0) return;
-    const GridInfo& info = m_snapshot->merged->info();
-    const double cells10m = 10.0 / info.resolution;
-    m_scale = std::clamp(std::min(width(), height()) / cells10m, kMinScale, kMaxScale);
-    m_view_x = info.origin_x;
-    m_view_y = info.origin_y;
-    m_view_initialised = true;
-    m_overlay_dirty = true;
-    emit viewChanged();
-    update();
+    const QRectF k = knownArea();
+    const double cells = 10.0 / res();  // 10 m across the shorter side
+    m_camera->frameFrom(k.x(), k.y(), std::min(width(), height()) / cells);
 }
 
 void TileGridItem::fitMap() {
     if (!m_snapshot || width() <= 0 || height() <= 0) return;
-    const GridInfo& info = m_snapshot->merged->info();
-    m_scale =
-        std::clamp(std::min(width() / info.width, height() / info.height), kMinScale, kMaxScale);
-    // Centre the map: the view's lower-left sits half the spare room before the origin.
-    m_view_x = info.origin_x - (width() / m_scale - info.width) / 2 * info.resolution;
-    m_view_y = info.origin_y - (height() / m_scale - info.height) / 2 * info.resolution;
-    m_view_initialised = true;
-    m_overlay_dirty = true;
-    emit viewChanged();
-    update();
+    const QRectF k = knownArea();
+    m_camera->fit(k.left(), k.top(), k.right(), k.bottom(), width(), height(), res());
 }
 
 void TileGridItem::geometryChange(const QRectF& n, const QRectF& o) {
     QQuickItem::geometryChange(n, o);
-    if (m_snapshot && !m_view_initialised && n.width() > 0 && n.height() > 0) resetView();
-    m_overlay_dirty = true;
-    update();
+    if (m_snapshot && !m_camera->framed() && n.width() > 0 && n.height() > 0) resetView();
+    redraw();
 }
 
 QPointF TileGridItem::worldToItem(double wx, double wy) const {
-    const double res = m_snapshot ? m_snapshot->merged->info().resolution : 0.05;
-    return {(wx - m_view_x) / res * m_scale, height() - (wy - m_view_y) / res * m_scale};
+    return m_camera->worldToItem({wx, wy}, height(), res());
 }
 
 QPointF TileGridItem::itemToWorld(const QPointF& p) const {
-    const double res = m_snapshot ? m_snapshot->merged->info().resolution : 0.05;
-    return {m_view_x + p.x() / m_scale * res, m_view_y + (height() - p.y()) / m_scale * res};
+    return m_camera->itemToWorld(p, height(), res());
 }
 
 void TileGridItem::zoomAt(double factor, double x, double y) {
-    const QPointF before = itemToWorld({x, y});
-    const double s = std::clamp(m_scale * factor, kMinScale, kMaxScale);
-    if (s == m_scale) return;
-    m_scale = s;
-    const QPointF after = itemToWorld({x, y});
-    m_view_x += before.x() - after.x();
-    m_view_y += before.y() - after.y();
-    m_overlay_dirty = true;
-    emit viewChanged();
-    update();
+    m_camera->zoomAt(factor, {x, y}, height(), res());
 }
 
 void TileGridItem::panBy(double dx, double dy) {
-    const double res = m_snapshot ? m_snapshot->merged->info().resolution : 0.05;
-    m_view_x += dx / m_scale * res;
-    m_view_y -= dy / m_scale * res;
-    emit viewChanged();
-    update();
+    m_camera->panBy(dx, dy, res());
 }
 
 QPointF TileGridItem::itemPointOfCell(int cx, int cy) const {
@@ -317,8 +298,8 @@ int TileGridItem::robotValueAt(int cx, int cy) const {
 }
 
 int TileGridItem::editValueAt(int cx, int cy) const {
-    if (!m_snapshot || !edits()) return 0;
-    return edits()->layer().get(m_snapshot->merged->info().toWorldCell({cx, cy}));
+    if (!m_snapshot || !m_edits) return 0;
+    return m_edits->layer().get(m_snapshot->merged->info().toWorldCell({cx, cy}));
 }
 
 int TileGridItem::cursorValue() const {
@@ -331,10 +312,44 @@ int TileGridItem::cursorEdit() const {
     return editValueAt(m_cursor_cell.x, m_cursor_cell.y);
 }
 
+double TileGridItem::measureDistance() const {
+    if (!m_measure) return 0.0;
+    const QPointF delta = m_measure->second - m_measure->first;
+    return std::hypot(delta.x(), delta.y());
+}
+
+double TileGridItem::measureAngle() const {
+    if (!m_measure) return 0.0;
+    const QPointF delta = m_measure->second - m_measure->first;
+    return std::atan2(delta.y(), delta.x()) * 180.0 / std::numbers::pi;
+}
+
+bool TileGridItem::isBrushTool() const {
+    return m_tool == Tool::Add || m_tool == Tool::Delete || m_tool == Tool::Keepout ||
+           m_tool == Tool::Unknown;
+}
+
+bool TileGridItem::isDragTool() const {
+    return m_tool == Tool::Line || m_tool == Tool::Rect || m_tool == Tool::Erase ||
+           m_tool == Tool::Revert || m_tool == Tool::Pose || m_tool == Tool::Measure;
+}
+
+void TileGridItem::updateCursorShape() {
+    if (m_panning)
+        setCursor(Qt::ClosedHandCursor);
+    else if (m_tool == Tool::Pan)
+        setCursor(Qt::OpenHandCursor);
+    else if (m_tool == Tool::Pose)
+        setCursor(Qt::PointingHandCursor);
+    else if (isBrushTool())
+        setCursor(Qt::BlankCursor);  // the brush outline is drawn under the pointer
+    else
+        setCursor(Qt::CrossCursor);
+}
+
 bool TileGridItem::applyToolToCell(CellIndex c) {
     EditLayerModel* model = strokeModel();
-    if (!m_snapshot || !model || !m_snapshot->merged->info().contains(c) || isDragTool() ||
-        m_tool == Tool::Pan)
+    if (!m_snapshot || !model || !isBrushTool() || !m_snapshot->merged->info().contains(c))
         return false;
     const GridInfo& info = m_snapshot->robot->info();
     const WorldPoint at{info.cellCenterX(c.x), info.cellCenterY(c.y)};
@@ -346,28 +361,25 @@ bool TileGridItem::applyToolToCell(CellIndex c) {
     return changed;
 }
 
-bool TileGridItem::isDragTool() const {
-    return m_tool == Tool::Line || m_tool == Tool::Rect || m_tool == Tool::Erase ||
-           m_tool == Tool::Revert || m_tool == Tool::Pose;
-}
-
 int TileGridItem::applyDrag(double x0, double y0, double x1, double y1, bool alternate) {
-    if (!m_snapshot || !m_session || !isDragTool()) return 0;
-    const TiledGrid& robot = *m_snapshot->robot;
+    if (!m_snapshot || !isDragTool()) return 0;
     const QPointF a = itemToWorld({x0, y0}), b = itemToWorld({x1, y1});
-    const WorldPoint p0{a.x(), a.y()}, p1{b.x(), b.y()};
-    if (m_tool == Tool::Pose) {
-        // Press at the robot's real position, drag towards its heading (a short drag keeps it).
-        const double theta = std::hypot(x1 - x0, y1 - y0) >= 5.0
-                                 ? std::atan2(b.y() - a.y(), b.x() - a.x())
-                                 : m_snapshot->pose.theta;
-        m_session->correctPose(a.x(), a.y(), theta, m_snapshot->stamp);  // where it was then
+    if (m_tool == Tool::Measure) {
+        m_measure = std::make_pair(a, b);
+        emit measureChanged();
+        update();
         return 1;
     }
-    EditLayerModel* model = m_session->editLayer();
-    return model->applyChanges(
-        actionChanges(operatorAction(operatorTool(m_tool), p0, p1, m_brush_radius, alternate),
-                      robot, model->layer()));
+    if (m_tool == Tool::Pose) {
+        const Pose2D p = poseFromDrag(x0, y0, x1, y1);
+        emit poseCorrectionRequested(p.x, p.y, p.theta, m_snapshot->stamp);  // where it was then
+        return 1;
+    }
+    if (!m_edits) return 0;
+    return m_edits->applyChanges(
+        actionChanges(operatorAction(operatorTool(m_tool), {a.x(), a.y()}, {b.x(), b.y()},
+                                     m_brush_radius, alternate),
+                      *m_snapshot->robot, m_edits->layer()));
 }
 
 Pose2D TileGridItem::poseFromDrag(double x0, double y0, double x1, double y1) const {
@@ -380,7 +392,7 @@ Pose2D TileGridItem::poseFromDrag(double x0, double y0, double x1, double y1) co
 }
 
 std::vector<QPointF> TileGridItem::previewSegments() const {
-    if (!m_dragging) return {};
+    if (!m_dragging || m_tool == Tool::Measure) return {};
     const QPointF a = m_drag_start, b = m_drag_end;
     if (m_tool == Tool::Line) return {a, b};
     if (m_tool == Tool::Pose) {
@@ -418,8 +430,7 @@ bool TileGridItem::applyToolAt(double x, double y) {
 }
 
 EditLayerModel* TileGridItem::strokeModel() const {
-    if (!m_session) return nullptr;
-    return m_tool == Tool::Keepout ? m_session->keepoutLayer() : m_session->editLayer();
+    return m_tool == Tool::Keepout ? m_keepout.data() : m_edits.data();
 }
 
 void TileGridItem::paintLine(CellIndex a, CellIndex b) {
@@ -435,11 +446,17 @@ void TileGridItem::mousePressEvent(QMouseEvent* e) {
     m_last_pos = e->position();
     if (m_tool == Tool::Pan || e->button() != Qt::LeftButton) {
         m_panning = true;
+        updateCursorShape();
     } else if (isDragTool() && m_snapshot) {
         m_dragging = true;
         m_drag_start = m_drag_end = e->position();
+        if (m_tool == Tool::Measure) {
+            const QPointF w = itemToWorld(e->position());
+            m_measure = std::make_pair(w, w);
+            emit measureChanged();
+        }
         update();
-    } else if (strokeModel() && m_snapshot) {
+    } else if (strokeModel() && m_snapshot && isBrushTool()) {
         m_painting = true;
         m_erase_modifier = e->modifiers().testFlag(Qt::ShiftModifier);
         const QPoint c = cellAtItemPoint(e->position().x(), e->position().y());
@@ -456,6 +473,10 @@ void TileGridItem::mouseMoveEvent(QMouseEvent* e) {
         panBy(-delta.x(), -delta.y());
     } else if (m_dragging) {
         m_drag_end = e->position();
+        if (m_tool == Tool::Measure && m_measure) {
+            m_measure->second = itemToWorld(e->position());
+            emit measureChanged();
+        }
         update();
     } else if (m_painting) {
         const QPoint c = cellAtItemPoint(e->position().x(), e->position().y());
@@ -464,6 +485,7 @@ void TileGridItem::mouseMoveEvent(QMouseEvent* e) {
         m_last_cell = cell;
     }
     m_last_pos = e->position();
+    m_hover_pos = e->position();
     updateCursor(e->position());
     e->accept();
 }
@@ -477,30 +499,37 @@ void TileGridItem::mouseReleaseEvent(QMouseEvent* e) {
         update();
     }
     m_painting = m_panning = false;
-    showWaitingSnapshot();
+    updateCursorShape();
+    if (m_snapshot_waiting) {
+        m_snapshot_waiting = false;
+        show(m_given.get());
+    }
     e->accept();
 }
 
 void TileGridItem::mouseUngrabEvent() {
     if (m_painting && strokeModel()) strokeModel()->endStroke();
     m_dragging = m_painting = m_panning = false;  // the drag was taken away: nothing applied
-    showWaitingSnapshot();
+    updateCursorShape();
+    if (m_snapshot_waiting) {
+        m_snapshot_waiting = false;
+        show(m_given.get());
+    }
     update();
 }
 
-void TileGridItem::showWaitingSnapshot() {
-    if (!m_snapshot_waiting) return;
-    m_snapshot_waiting = false;
-    onSnapshot();
-}
-
 void TileGridItem::hoverMoveEvent(QHoverEvent* e) {
+    m_hovering = true;
+    m_hover_pos = e->position();
     updateCursor(e->position());
+    if (isBrushTool()) update();  // the brush outline follows the pointer
 }
 
 void TileGridItem::hoverLeaveEvent(QHoverEvent*) {
+    m_hovering = false;
     m_cursor_inside = false;
     emit cursorChanged();
+    update();
 }
 
 void TileGridItem::updateCursor(const QPointF& p) {
@@ -513,12 +542,29 @@ void TileGridItem::updateCursor(const QPointF& p) {
 
 void TileGridItem::wheelEvent(QWheelEvent* e) {
     const double steps = e->angleDelta().y() / 120.0;
-    if (steps != 0.0) zoomAt(std::pow(kZoomStep, steps), e->position().x(), e->position().y());
+    if (steps != 0.0)
+        zoomAt(std::pow(MapCamera::kZoomStep, steps), e->position().x(), e->position().y());
     e->accept();
 }
 
 void TileGridItem::keyPressEvent(QKeyEvent* e) {
     const double step = std::max(20.0, std::min(width(), height()) / 10.0);
+    if (e->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier)) {
+        QQuickItem::keyPressEvent(e);
+        return;
+    }
+    // Single-key tools (as in GIMP and RViz): the letter is shown in each tool's tooltip.
+    static const std::pair<int, Tool> kToolKeys[] = {
+        {Qt::Key_H, Tool::Pan},         {Qt::Key_A, Tool::Add},     {Qt::Key_D, Tool::Delete},
+        {Qt::Key_Escape, Tool::Delete}, {Qt::Key_K, Tool::Keepout}, {Qt::Key_U, Tool::Unknown},
+        {Qt::Key_L, Tool::Line},        {Qt::Key_R, Tool::Rect},    {Qt::Key_E, Tool::Erase},
+        {Qt::Key_V, Tool::Revert},      {Qt::Key_P, Tool::Pose},    {Qt::Key_M, Tool::Measure}};
+    for (const auto& [key, t] : kToolKeys)
+        if (e->key() == key) {
+            setTool(t);
+            e->accept();
+            return;
+        }
     switch (e->key()) {
         case Qt::Key_Left:
             panBy(-step, 0);
@@ -531,9 +577,6 @@ void TileGridItem::keyPressEvent(QKeyEvent* e) {
             break;
         case Qt::Key_Down:
             panBy(0, step);
-            break;
-        case Qt::Key_Escape:
-            setTool(Tool::Delete);
             break;
         case Qt::Key_Plus:
         case Qt::Key_Equal:
@@ -549,180 +592,194 @@ void TileGridItem::keyPressEvent(QKeyEvent* e) {
     e->accept();
 }
 
-QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
-    QSGNode* root = old;
-    // The software adaptation (offscreen, no GPU) has no custom geometry: overlays are painted.
-    const bool software =
-        window()->rendererInterface()->graphicsApi() == QSGRendererInterface::Software;
-    if (!root) {
-        root = new QSGNode;
-        m_tiles.clear();
-        m_map_transform = new QSGTransformNode;
-        root->appendChildNode(m_map_transform);
-        m_map_transform->appendChildNode(new QSGNode);  // tiles
-        if (software) {
-            root->appendChildNode(new QSGNode);  // gets the painted overlay once there is one
-        } else {
-            m_map_transform->appendChildNode(
-                makeGeometryNode(QSGGeometry::DrawLineStrip, kTrajectoryColour));
-            m_map_transform->appendChildNode(makeGeometryNode(QSGGeometry::DrawLines, kScanColour));
-            m_map_transform->appendChildNode(
-                makeGeometryNode(QSGGeometry::DrawTriangles, kRobotColour));
-            root->appendChildNode(makeGeometryNode(QSGGeometry::DrawLines, kGridLineColour));
-            root->appendChildNode(makeGeometryNode(QSGGeometry::DrawLines, kPreviewColour));
-        }
-        m_all_dirty = true;
-        m_overlay_dirty = true;
-    }
-    QSGNode* tile_parent = m_map_transform->childAtIndex(kTileParent);
-    if (!m_snapshot) {
-        clearTiles(tile_parent);
-        return root;
-    }
-
+void TileGridItem::updatePolish() {
+    // GUI thread: colour the tiles that changed, those in view first, a few others per frame.
+    if (!m_snapshot || m_tile_dirty.empty()) return;
     const TiledGrid& h = *m_snapshot->merged;
     const TiledGrid& g = *m_snapshot->robot;
     const GridInfo& info = h.info();
-    const EditLayer* layer = edits() ? &edits()->layer() : nullptr;
-    const EditLayer* keepout = m_session ? &m_session->keepoutLayer()->layer() : nullptr;
-
-    if (m_all_dirty || !info.sameGeometry(m_tile_geometry)) {
-        // New geometry: rebuild the tile nodes.
-        clearTiles(tile_parent);
-        m_tile_geometry = info;
-        m_tiles_x = (info.width + m_tile_size - 1) / m_tile_size;
-        m_tiles_y = (info.height + m_tile_size - 1) / m_tile_size;
-        m_tiles.resize(static_cast<std::size_t>(m_tiles_x) * m_tiles_y, nullptr);
-        m_tile_dirty.assign(m_tiles.size(), 1);
-        m_all_dirty = false;
-    }
-
+    const bool edits_shown = m_show_edits && m_display_mode != DisplayMode::Robot;
+    const EditLayer* layer = edits_shown && m_edits ? &m_edits->layer() : nullptr;
+    const EditLayer* keepout = edits_shown && m_keepout ? &m_keepout->layer() : nullptr;
+    const QPointF lo = itemToWorld({0, height()}), hi = itemToWorld({width(), 0});
+    const double t = m_tile_size * info.resolution;
+    // Tiles in view, and one more all round.
+    const int vx0 = std::max(0, static_cast<int>(std::floor((lo.x() - info.origin_x) / t)) - 1);
+    const int vy0 = std::max(0, static_cast<int>(std::floor((lo.y() - info.origin_y) / t)) - 1);
+    const int vx1 =
+        std::min(m_tiles_x - 1, static_cast<int>(std::floor((hi.x() - info.origin_x) / t)) + 1);
+    const int vy1 =
+        std::min(m_tiles_y - 1, static_cast<int>(std::floor((hi.y() - info.origin_y) / t)) + 1);
     DirtyTiles layout(info.width, info.height, m_tile_size);
-    int uploads = 0;
-    for (int ty = 0; ty < m_tiles_y; ++ty) {
-        for (int tx = 0; tx < m_tiles_x; ++tx) {
-            const std::size_t i = static_cast<std::size_t>(ty) * m_tiles_x + tx;
-            if (!m_tile_dirty[i]) continue;
-            m_tile_dirty[i] = 0;
-            const CellRect r = layout.tileRect(tx, ty);
-            QSGSimpleTextureNode*& tile = m_tiles[i];
-            QSGTexture* tex = window()->createTextureFromImage(
-                renderTile(g, h, layer, r, keepout, static_cast<TileMode>(m_display_mode)));
-            tex->setFiltering(QSGTexture::Nearest);
-            if (!tile) {
-                // A node enters the tree with its texture (the software renderer needs one).
-                tile = new QSGSimpleTextureNode;
-                tile->setFiltering(QSGTexture::Nearest);
-                tile->setTexture(tex);
-                tile->setOwnsTexture(true);
-                tile->setRect(QRectF(r.x0, info.height - r.y1, r.width(), r.height()));
-                tile_parent->appendChildNode(tile);
-            } else {
-                replaceTexture(tile, tex);
-            }
-            ++uploads;
+    auto build = [&](int tx, int ty) {
+        const std::size_t i = static_cast<std::size_t>(ty) * m_tiles_x + tx;
+        m_tile_dirty[i] = 0;
+        QImage img = renderTile(g, h, layer, layout.tileRect(tx, ty), keepout,
+                                static_cast<TileMode>(m_display_mode));
+        const auto it = std::find_if(m_ready.begin(), m_ready.end(),
+                                     [&](const auto& r) { return r.first == static_cast<int>(i); });
+        if (it != m_ready.end())
+            it->second = std::move(img);
+        else
+            m_ready.emplace_back(static_cast<int>(i), std::move(img));
+    };
+    for (int ty = vy0; ty <= vy1; ++ty)
+        for (int tx = vx0; tx <= vx1; ++tx)
+            if (m_tile_dirty[static_cast<std::size_t>(ty) * m_tiles_x + tx]) build(tx, ty);
+    int extra = 0;
+    bool more = false;
+    for (std::size_t i = 0; i < m_tile_dirty.size(); ++i) {
+        if (!m_tile_dirty[i]) continue;
+        if (extra == kPrefetchTilesPerFrame) {
+            more = true;
+            break;
+        }
+        build(static_cast<int>(i) % m_tiles_x, static_cast<int>(i) / m_tiles_x);
+        ++extra;
+    }
+    if (more) QMetaObject::invokeMethod(this, &TileGridItem::redraw, Qt::QueuedConnection);
+}
+
+OverlayShapes TileGridItem::overlayShapes() const {
+    OverlayShapes s;
+    if (!m_snapshot) return s;
+    const GridInfo& info = m_snapshot->merged->info();
+    auto item = [&](double wx, double wy) { return worldToItem(wx, wy); };
+    if (m_show_trajectory && m_snapshot->trajectory) {
+        auto& t = s.points[OverlayShapes::Trajectory];
+        t.reserve(m_snapshot->trajectory->size());
+        for (const TimedPose& p : *m_snapshot->trajectory) t.push_back(item(p.pose.x, p.pose.y));
+    }
+    if (m_show_scan) {
+        auto& scan = s.points[OverlayShapes::Scan];
+        const double k = std::clamp(viewScale() * 0.5, 1.0, 2.5);
+        scan.reserve(m_snapshot->scan_points.size() * 4);
+        for (const auto& [x, y] : m_snapshot->scan_points) {
+            const QPointF c = item(x, y);
+            scan.insert(scan.end(), {c + QPointF(-k, 0), c + QPointF(k, 0), c + QPointF(0, -k),
+                                     c + QPointF(0, k)});
         }
     }
+    {
+        // The robot as a triangle 0.55 m long pointing along its heading.
+        const Pose2D& p = m_snapshot->pose;
+        auto at = [&](double fx, double fy) {
+            return item(p.x + std::cos(p.theta) * fx - std::sin(p.theta) * fy,
+                        p.y + std::sin(p.theta) * fx + std::cos(p.theta) * fy);
+        };
+        s.points[OverlayShapes::Robot] = {at(0.35, 0), at(-0.2, 0.2), at(-0.2, -0.2)};
+    }
+    if (gridLinesVisible()) {
+        // Cell borders in item pixels, only when zoomed in far enough to see single cells.
+        auto& lines = s.points[OverlayShapes::GridLines];
+        const double vcx = (viewX() - info.origin_x) / info.resolution;
+        const double vcy = (viewY() - info.origin_y) / info.resolution;
+        const double sc = viewScale();
+        const int cx0 = std::max(0, static_cast<int>(std::floor(vcx)));
+        const int cx1 = std::min(info.width, static_cast<int>(std::ceil(vcx + width() / sc)));
+        const int cy0 = std::max(0, static_cast<int>(std::floor(vcy)));
+        const int cy1 = std::min(info.height, static_cast<int>(std::ceil(vcy + height() / sc)));
+        for (int cx = cx0; cx <= cx1; ++cx) {
+            const double x = std::round((cx - vcx) * sc) + 0.5;
+            lines.insert(lines.end(), {QPointF(x, 0), QPointF(x, height())});
+        }
+        for (int cy = cy0; cy <= cy1; ++cy) {
+            const double y = std::round(height() - (cy - vcy) * sc) + 0.5;
+            lines.insert(lines.end(), {QPointF(0, y), QPointF(width(), y)});
+        }
+    }
+    if (m_show_axes) {
+        // The map frame's origin: x red, y green, 1 m long.
+        const QPointF o = item(0, 0);
+        s.points[OverlayShapes::AxisX] = {o, item(1, 0)};
+        s.points[OverlayShapes::AxisY] = {o, item(0, 1)};
+    }
+    s.points[OverlayShapes::Preview] = previewSegments();
+    if (m_hovering && isBrushTool() && !m_panning) {
+        // The brush under the pointer: a circle of its radius (one cell: the cell's square).
+        auto& b = s.points[OverlayShapes::Brush];
+        const QPointF w = itemToWorld(m_hover_pos);
+        if (m_brush_radius <= 0.0) {
+            const CellIndex c = info.worldToCell(w.x(), w.y());
+            const double x0 = info.origin_x + c.x * info.resolution,
+                         y0 = info.origin_y + c.y * info.resolution, r = info.resolution;
+            b = {item(x0, y0), item(x0 + r, y0), item(x0 + r, y0 + r), item(x0, y0 + r),
+                 item(x0, y0)};
+        } else {
+            for (int k = 0; k <= 48; ++k) {
+                const double a = 2 * std::numbers::pi * k / 48;
+                b.push_back(item(w.x() + m_brush_radius * std::cos(a),
+                                 w.y() + m_brush_radius * std::sin(a)));
+            }
+        }
+    }
+    if (m_measure) {
+        const QPointF a = worldToItem(m_measure->first.x(), m_measure->first.y());
+        const QPointF b = worldToItem(m_measure->second.x(), m_measure->second.y());
+        s.points[OverlayShapes::Measure] = {a,
+                                            b,
+                                            a + QPointF(-5, -5),
+                                            a + QPointF(5, 5),
+                                            a + QPointF(-5, 5),
+                                            a + QPointF(5, -5),
+                                            b + QPointF(-5, -5),
+                                            b + QPointF(5, 5),
+                                            b + QPointF(-5, 5),
+                                            b + QPointF(5, -5)};
+    }
+    return s;
+}
+
+QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
+    // Render thread, GUI thread blocked: upload the images made in updatePolish, set the
+    // transform, redraw the overlay. Nothing is coloured here.
+    auto* root = static_cast<TileGridRootNode*>(old);
+    if (!root) {
+        root = new TileGridRootNode(window()->rendererInterface()->graphicsApi() ==
+                                    QSGRendererInterface::Software);
+        if (!m_new_geometry && m_tile_uploads > 0) {
+            // The window dropped our nodes (and textures): every tile must be made again.
+            m_new_geometry = true;
+            QMetaObject::invokeMethod(
+                this, [this] { markAllTilesDirty(), redraw(); }, Qt::QueuedConnection);
+        }
+    }
+    TileLayerNode* tiles = root->tiles();
+    if (m_new_geometry) {
+        tiles->reset(m_tiles_x * m_tiles_y);
+        m_new_geometry = false;
+    }
+    if (!m_snapshot) {
+        root->updateOverlay(window(), OverlayShapes{}, QSize(1, 1), QMatrix4x4());
+        return root;
+    }
+    const GridInfo& info = m_snapshot->merged->info();
+    DirtyTiles layout(info.width, info.height, m_tile_size);
+    int uploads = 0;
+    for (auto& [i, img] : m_ready) {
+        if (i >= tiles->count()) continue;
+        const CellRect r = layout.tileRect(i % m_tiles_x, i / m_tiles_x);
+        tiles->setTile(window(), i, img, QRectF(r.x0, info.height - r.y1, r.width(), r.height()));
+        ++uploads;
+    }
+    m_ready.clear();
     if (uploads) {
         m_tile_uploads += uploads;
         QMetaObject::invokeMethod(this, &TileGridItem::tileUploadsChanged, Qt::QueuedConnection);
     }
 
     // Pan and zoom: map units (1 per cell, y down from the top row) to item pixels.
-    const double vcx = (m_view_x - info.origin_x) / info.resolution;
-    const double vcy = (m_view_y - info.origin_y) / info.resolution;
+    const double vcx = (viewX() - info.origin_x) / info.resolution;
+    const double vcy = (viewY() - info.origin_y) / info.resolution;
+    const double sc = viewScale();
     QMatrix4x4 m;
-    m.translate(static_cast<float>(-vcx * m_scale),
-                static_cast<float>(height() - (info.height - vcy) * m_scale));
-    m.scale(static_cast<float>(m_scale), static_cast<float>(m_scale));
-    m_map_transform->setMatrix(m);
-
-    auto toMap = [&](double wx, double wy) {
-        return QPointF((wx - info.origin_x) / info.resolution,
-                       info.height - (wy - info.origin_y) / info.resolution);
-    };
-    // Overlays in map units: trajectory, scan hits as small crosses of a fixed screen size, and
-    // the robot as a triangle 0.55 m long pointing along its heading.
-    std::vector<QPointF> trajectory, scan, robot, lines;
-    if (m_overlay_dirty || software) {
-        if (m_snapshot->trajectory) {
-            trajectory.reserve(m_snapshot->trajectory->size());
-            for (const TimedPose& p : *m_snapshot->trajectory)
-                trajectory.push_back(toMap(p.pose.x, p.pose.y));
-        }
-        const double k = std::max(0.5, 2.5 / m_scale);
-        scan.reserve(m_snapshot->scan_points.size() * 4);
-        for (const auto& [x, y] : m_snapshot->scan_points) {
-            const QPointF c = toMap(x, y);
-            scan.insert(scan.end(), {c + QPointF(-k, 0), c + QPointF(k, 0), c + QPointF(0, -k),
-                                     c + QPointF(0, k)});
-        }
-        const Pose2D& p = m_snapshot->pose;
-        auto at = [&](double fx, double fy) {
-            return toMap(p.x + std::cos(p.theta) * fx - std::sin(p.theta) * fy,
-                         p.y + std::sin(p.theta) * fx + std::cos(p.theta) * fy);
-        };
-        robot = {at(0.35, 0), at(-0.2, 0.2), at(-0.2, -0.2)};
-    }
-    // Grid lines in item pixels, only when zoomed in far enough to see single cells.
-    if (gridLinesVisible()) {
-        const int cx0 = static_cast<int>(std::floor(vcx)),
-                  cx1 = static_cast<int>(std::ceil(vcx + width() / m_scale));
-        const int cy0 = static_cast<int>(std::floor(vcy)),
-                  cy1 = static_cast<int>(std::ceil(vcy + height() / m_scale));
-        for (int cx = std::max(0, cx0); cx <= std::min(info.width, cx1); ++cx) {
-            const double x = (cx - vcx) * m_scale;
-            lines.insert(lines.end(), {QPointF(x, 0), QPointF(x, height())});
-        }
-        for (int cy = std::max(0, cy0); cy <= std::min(info.height, cy1); ++cy) {
-            const double y = height() - (cy - vcy) * m_scale;
-            lines.insert(lines.end(), {QPointF(0, y), QPointF(width(), y)});
-        }
-    }
-
-    if (!software) {
-        if (m_overlay_dirty) {
-            setPoints(static_cast<QSGGeometryNode*>(m_map_transform->childAtIndex(kTrajectory)),
-                      trajectory);
-            setPoints(static_cast<QSGGeometryNode*>(m_map_transform->childAtIndex(kScan)), scan);
-            setPoints(static_cast<QSGGeometryNode*>(m_map_transform->childAtIndex(kRobot)), robot);
-        }
-        setPoints(static_cast<QSGGeometryNode*>(root->childAtIndex(kGridLines)), lines);
-        setPoints(static_cast<QSGGeometryNode*>(root->childAtIndex(kPreview)), previewSegments());
-    } else {
-        // One item-sized image, painted through the same transform.
-        const QSize size(std::max(1, static_cast<int>(width())),
-                         std::max(1, static_cast<int>(height())));
-        QImage img(size, QImage::Format_ARGB32_Premultiplied);
-        img.fill(Qt::transparent);
-        QPainter painter(&img);
-        painter.setRenderHint(QPainter::Antialiasing);
-        painter.setPen(QPen(kGridLineColour, 1));
-        for (std::size_t i = 0; i + 1 < lines.size(); i += 2)
-            painter.drawLine(lines[i], lines[i + 1]);
-        painter.setTransform(m.toTransform());
-        painter.setPen(QPen(kTrajectoryColour, 1.5 / m_scale));
-        painter.drawPolyline(trajectory.data(), static_cast<int>(trajectory.size()));
-        painter.setPen(QPen(kScanColour, 1.2 / m_scale));
-        for (std::size_t i = 0; i + 1 < scan.size(); i += 2) painter.drawLine(scan[i], scan[i + 1]);
-        painter.setPen(Qt::NoPen);
-        painter.setBrush(kRobotColour);
-        painter.drawPolygon(robot.data(), static_cast<int>(robot.size()));
-        painter.end();
-        QSGNode* holder = root->childAtIndex(kGridLines);
-        auto* node = static_cast<QSGSimpleTextureNode*>(holder->firstChild());
-        QSGTexture* texture = window()->createTextureFromImage(img);
-        if (!node) {
-            node = new QSGSimpleTextureNode;  // added with its texture: none may be textureless
-            node->setTexture(texture);
-            node->setOwnsTexture(true);
-            holder->appendChildNode(node);
-        } else {
-            replaceTexture(node, texture);
-        }
-        node->setRect(0, 0, size.width(), size.height());
-    }
-    m_overlay_dirty = false;
+    m.translate(static_cast<float>(-vcx * sc),
+                static_cast<float>(height() - (info.height - vcy) * sc));
+    m.scale(static_cast<float>(sc), static_cast<float>(sc));
+    tiles->place(m);
+    root->updateOverlay(
+        window(), overlayShapes(),
+        QSize(std::max(1, static_cast<int>(width())), std::max(1, static_cast<int>(height()))), m);
     return root;
 }
 

@@ -1,31 +1,38 @@
 #pragma once
 
 #include <QtQml/qqmlregistration.h>
+#include <QImage>
 #include <QPointer>
 #include <QQuickItem>
 
+#include <optional>
 #include <vector>
 
-#include "map_snapshot.h"
-
-class QSGNode;
-class QSGTransformNode;
-class QSGGeometryNode;
-class QSGSimpleTextureNode;
+#include "edit/edit_dispatch.h"
+#include "edit_layer_model.h"
+#include "map_camera.h"
+#include "map_snapshot_ref.h"
 
 namespace augmap {
 
-class SessionController;
-class EditLayerModel;
+struct OverlayShapes;
 
-// The tile-grid view: draws the acquired map H (with G for unknown cells and the operator's
-// edit layer on top) from texture tiles, re-uploading only dirty tiles; pan and zoom are a
-// transform. Robot, trajectory and scan are geometry nodes. Tools: pan, add, delete.
+// The tile-grid view: draws the snapshot it is given (H, with G for unknown cells) and the edit
+// layer and keepout zone it is given, from texture tiles; pan and zoom are the camera's (shared
+// by views given the same MapCamera). Tile images are coloured on the GUI thread (in
+// updatePolish, only tiles that changed and are in view first); the render thread only uploads.
+// Tools edit the given layers through the engine's dispatcher (edit_dispatch.h); a pose
+// correction is a request (poseCorrectionRequested), not a call into a controller.
 class TileGridItem : public QQuickItem {
     Q_OBJECT
     QML_ELEMENT
     Q_PROPERTY(
-        augmap::SessionController* session READ session WRITE setSession NOTIFY sessionChanged)
+        augmap::MapSnapshotRef snapshot READ snapshot WRITE setSnapshot NOTIFY snapshotChanged)
+    Q_PROPERTY(
+        augmap::EditLayerModel* editLayer READ editLayer WRITE setEditLayer NOTIFY layersChanged)
+    Q_PROPERTY(augmap::EditLayerModel* keepoutLayer READ keepoutLayer WRITE setKeepoutLayer NOTIFY
+                   layersChanged)
+    Q_PROPERTY(augmap::MapCamera* camera READ camera WRITE setCamera NOTIFY cameraChanged)
     Q_PROPERTY(Tool tool READ tool WRITE setTool NOTIFY toolChanged)
     // Brush radius in metres (0: one cell); also half the width of the line tool.
     Q_PROPERTY(double brushRadius READ brushRadius WRITE setBrushRadius NOTIFY toolChanged)
@@ -35,6 +42,12 @@ class TileGridItem : public QQuickItem {
     Q_PROPERTY(double viewX READ viewX WRITE setViewX NOTIFY viewChanged)  // world x at the left
     Q_PROPERTY(double viewY READ viewY WRITE setViewY NOTIFY viewChanged)  // world y at the bottom
     Q_PROPERTY(bool gridLinesVisible READ gridLinesVisible NOTIFY viewChanged)
+    // Layers that can be hidden.
+    Q_PROPERTY(bool showTrajectory MEMBER m_show_trajectory NOTIFY layersVisibleChanged)
+    Q_PROPERTY(bool showScan MEMBER m_show_scan NOTIFY layersVisibleChanged)
+    Q_PROPERTY(bool showGridLines MEMBER m_show_grid_lines NOTIFY layersVisibleChanged)
+    Q_PROPERTY(bool showEdits READ showEdits WRITE setShowEdits NOTIFY layersVisibleChanged)
+    Q_PROPERTY(bool showAxes MEMBER m_show_axes NOTIFY layersVisibleChanged)
     Q_PROPERTY(bool hasMap READ hasMap NOTIFY mapChanged)
     Q_PROPERTY(int mapWidth READ mapWidth NOTIFY mapChanged)
     Q_PROPERTY(int mapHeight READ mapHeight NOTIFY mapChanged)
@@ -49,14 +62,31 @@ class TileGridItem : public QQuickItem {
     Q_PROPERTY(int cursorValue READ cursorValue NOTIFY cursorChanged)            // H
     Q_PROPERTY(int cursorRobotValue READ cursorRobotValue NOTIFY cursorChanged)  // G
     Q_PROPERTY(int cursorEdit READ cursorEdit NOTIFY cursorChanged)              // U
+    // Tile textures uploaded so far (each one a tile image made on the GUI thread).
     Q_PROPERTY(int tileUploads READ tileUploads NOTIFY tileUploadsChanged)
+    // The measuring tool's segment (metres, degrees counter-clockwise from +x).
+    Q_PROPERTY(bool hasMeasure READ hasMeasure NOTIFY measureChanged)
+    Q_PROPERTY(double measureDistance READ measureDistance NOTIFY measureChanged)
+    Q_PROPERTY(double measureAngle READ measureAngle NOTIFY measureChanged)
 
 public:
-    // Pan; Add / Delete / Keepout paint with the brush; Line, Rect, Erase (a region: robot
-    // obstacles in it become free), Revert (a region: my edits in it dropped) act on a dragged
-    // segment or rectangle; Pose sets the robot's real pose (press at it, drag towards its
-    // heading).
-    enum class Tool { Pan, Add, Delete, Keepout, Line, Rect, Erase, Revert, Pose, Unknown };
+    // Pan; Add / Delete / Keepout / Unknown paint with the brush; Line, Rect, Erase (a region:
+    // robot obstacles in it become free), Revert (a region: my edits in it dropped) act on a
+    // dragged segment or rectangle; Pose sets the robot's real pose (press at it, drag towards
+    // its heading); Measure drags a segment and shows its length and angle.
+    enum class Tool {
+        Pan,
+        Add,
+        Delete,
+        Keepout,
+        Line,
+        Rect,
+        Erase,
+        Revert,
+        Pose,
+        Unknown,
+        Measure
+    };
     Q_ENUM(Tool)
     enum class DisplayMode { Merged, Robot, Difference };
     Q_ENUM(DisplayMode)
@@ -64,21 +94,30 @@ public:
     explicit TileGridItem(QQuickItem* parent = nullptr);
     ~TileGridItem() override;
 
-    SessionController* session() const { return m_session; }
-    void setSession(SessionController* s);
+    MapSnapshotRef snapshot() const { return m_given; }
+    // Shows `s` (held back while a drag is on, shown on release).
+    void setSnapshot(const MapSnapshotRef& s);
+    EditLayerModel* editLayer() const { return m_edits; }
+    void setEditLayer(EditLayerModel* m);
+    EditLayerModel* keepoutLayer() const { return m_keepout; }
+    void setKeepoutLayer(EditLayerModel* m);
+    MapCamera* camera() const { return m_camera; }
+    void setCamera(MapCamera* c);
     Tool tool() const { return m_tool; }
     void setTool(Tool t);
     double brushRadius() const { return m_brush_radius; }
     void setBrushRadius(double r);
     DisplayMode displayMode() const { return m_display_mode; }
     void setDisplayMode(DisplayMode m);
-    double viewScale() const { return m_scale; }
-    void setViewScale(double s);
-    double viewX() const { return m_view_x; }
-    void setViewX(double x);
-    double viewY() const { return m_view_y; }
-    void setViewY(double y);
-    bool gridLinesVisible() const { return m_scale >= kGridLineScale; }
+    double viewScale() const { return m_camera->scale(); }
+    void setViewScale(double s) { m_camera->setScale(s); }
+    double viewX() const { return m_camera->viewX(); }
+    void setViewX(double x) { m_camera->setViewX(x); }
+    double viewY() const { return m_camera->viewY(); }
+    void setViewY(double y) { m_camera->setViewY(y); }
+    bool gridLinesVisible() const { return m_show_grid_lines && viewScale() >= kGridLineScale; }
+    bool showEdits() const { return m_show_edits; }
+    void setShowEdits(bool on);
     bool hasMap() const { return m_snapshot != nullptr; }
     int shownMapUpdates() const {
         return m_snapshot ? static_cast<int>(m_snapshot->map_updates) : 0;
@@ -95,17 +134,24 @@ public:
     int cursorRobotValue() const;
     int cursorEdit() const;
     int tileUploads() const { return m_tile_uploads; }
+    bool hasMeasure() const { return m_measure.has_value(); }
+    double measureDistance() const;
+    double measureAngle() const;
 
     // Zoom by `factor` about item point (x, y) (the world point under it stays put).
     Q_INVOKABLE void zoomAt(double factor, double x, double y);
-    Q_INVOKABLE void zoomIn() { zoomAt(kZoomStep, width() / 2, height() / 2); }
-    Q_INVOKABLE void zoomOut() { zoomAt(1.0 / kZoomStep, width() / 2, height() / 2); }
+    Q_INVOKABLE void zoomIn() { zoomAt(MapCamera::kZoomStep, width() / 2, height() / 2); }
+    Q_INVOKABLE void zoomOut() { zoomAt(1.0 / MapCamera::kZoomStep, width() / 2, height() / 2); }
     // Moves the view by (dx, dy) item pixels (positive dx shows more to the right).
     Q_INVOKABLE void panBy(double dx, double dy);
-    // The paper's initial view: 10 m x 10 m from the map's lower-left corner.
+    // The paper's initial view: 10 m x 10 m from the lower-left corner of the known area (the
+    // cells the robot has seen, not the grid's unknown padding).
     Q_INVOKABLE void resetView();
-    // Shows the whole map, centred.
+    // Shows the whole known area, centred.
     Q_INVOKABLE void fitMap();
+    // The known area (cells the robot map does not hold unknown) in world metres as
+    // {x, y, width, height}; the whole grid when nothing is known.
+    Q_INVOKABLE QRectF knownArea() const;
     // Item coordinates of the centre of grid cell (cx, cy) of the shown map.
     Q_INVOKABLE QPointF itemPointOfCell(int cx, int cy) const;
     // Grid cell under item point (x, y) (may be outside the map).
@@ -114,28 +160,34 @@ public:
     Q_INVOKABLE int mergedValueAt(int cx, int cy) const;
     Q_INVOKABLE int robotValueAt(int cx, int cy) const;
     Q_INVOKABLE int editValueAt(int cx, int cy) const;
-    // Applies the current tool to the cell under item point (x, y) as one undo step.
+    // Applies the current brush tool to the cell under item point (x, y) as one undo step.
     Q_INVOKABLE bool applyToolAt(double x, double y);
-    // Applies a drag tool (Line, Rect, Erase, Revert, Pose) from item point (x0, y0) to (x1, y1)
-    // as one undo step; `alternate` is Shift (Rect: outline only). Returns the cells changed
-    // (Pose: 1 when a correction was sent).
+    // Applies a drag tool (Line, Rect, Erase, Revert, Pose, Measure) from item point (x0, y0) to
+    // (x1, y1) as one undo step; `alternate` is Shift (Rect: outline only). Returns the cells
+    // changed (Pose: 1 when a correction was requested; Measure: 1).
     Q_INVOKABLE int applyDrag(double x0, double y0, double x1, double y1, bool alternate = false);
 
-    static constexpr double kZoomStep = 1.25;
     static constexpr double kGridLineScale = 8.0;
-    static constexpr double kMinScale = 0.02, kMaxScale = 64.0;
 
 signals:
-    void sessionChanged();
+    void snapshotChanged();
+    void layersChanged();
+    void cameraChanged();
     void toolChanged();
     void displayModeChanged();
     void viewChanged();
+    void layersVisibleChanged();
     void mapChanged();
     void cursorChanged();
     void tileUploadsChanged();
+    void measureChanged();
+    // The operator says the robot is at (x, y, theta) in the map frame; it was there at sensor
+    // time `stamp` (the time of the map shown).
+    void poseCorrectionRequested(double x, double y, double theta, double stamp);
 
 protected:
     QSGNode* updatePaintNode(QSGNode* old, UpdatePaintNodeData*) override;
+    void updatePolish() override;
     void mousePressEvent(QMouseEvent* e) override;
     void mouseMoveEvent(QMouseEvent* e) override;
     void mouseReleaseEvent(QMouseEvent* e) override;
@@ -148,56 +200,61 @@ protected:
     void releaseResources() override;
 
 private:
-    void onSnapshot();
-    void showWaitingSnapshot();
-    // Removes the tile nodes (render thread, in updatePaintNode).
-    void clearTiles(QSGNode* tile_parent);
+    void show(MapSnapshotPtr next);
+    void onCameraChanged();
     void onEditCells(const std::vector<WorldCell>& cells);
+    void markAllTilesDirty();
+    void redraw();  // new tiles may be due (polish) and a frame
     void updateCursor(const QPointF& p);
     bool applyToolToCell(CellIndex c);
     bool isDragTool() const;
+    bool isBrushTool() const;
+    void updateCursorShape();
     // The pose a Pose-tool drag from item point (x0, y0) to (x1, y1) stands for (map frame).
     Pose2D poseFromDrag(double x0, double y0, double x1, double y1) const;
     std::vector<QPointF> previewSegments() const;
+    OverlayShapes overlayShapes() const;
     void paintLine(CellIndex from, CellIndex to);
-    EditLayerModel* edits() const;
     // The layer the current tool paints into (edits, or the keepout zone).
     EditLayerModel* strokeModel() const;
     QPointF worldToItem(double wx, double wy) const;
     QPointF itemToWorld(const QPointF& p) const;
+    double res() const { return m_snapshot ? m_snapshot->merged->info().resolution : 0.05; }
 
-    QPointer<SessionController> m_session;
-    MapSnapshotPtr m_snapshot;
+    MapSnapshotRef m_given;
+    MapSnapshotPtr m_snapshot;  // the map shown
+    QPointer<EditLayerModel> m_edits, m_keepout;
+    MapCamera* m_own_camera;  // used until a camera is given
+    QPointer<MapCamera> m_camera;
     Tool m_tool = Tool::Add;
     double m_brush_radius = 0.0;
     DisplayMode m_display_mode = DisplayMode::Merged;
+    bool m_show_trajectory = true, m_show_scan = true, m_show_grid_lines = true,
+         m_show_edits = true, m_show_axes = true;
     bool m_dragging = false;
     // A snapshot arrived during a drag: the view holds still under the drag (the pose tool's
     // scan preview and the press point refer to the map shown) and shows it on release.
     bool m_snapshot_waiting = false;
     QPointF m_drag_start, m_drag_end;
-    double m_scale = 4.0;
-    double m_view_x = 0.0, m_view_y = 0.0;
-    bool m_view_initialised = false;
+    std::optional<std::pair<QPointF, QPointF>> m_measure;  // world points
+    mutable std::optional<QRectF> m_known;                 // of m_snapshot
 
-    // Rendering state (touched in updatePaintNode only, with the GUI thread blocked).
-    std::vector<QSGSimpleTextureNode*> m_tiles;  // one per tile, owned by the scene graph
-    // Texture tiles are the snapshots' shared tiles (TiledGrid's default size).
+    // Tiles. GUI thread: which tiles need a new image, and the images made for the render thread
+    // to upload (handed over in updatePaintNode, while the GUI thread waits).
     int m_tiles_x = 0, m_tiles_y = 0, m_tile_size = kDefaultTileSize;
+    std::vector<char> m_tile_dirty;
+    std::vector<std::pair<int, QImage>> m_ready;  // tile index, image
+    bool m_new_geometry = true;                   // the tile nodes must be rebuilt
     GridInfo m_tile_geometry;
-    std::vector<char> m_tile_dirty;  // pending re-uploads, set on the GUI thread
-    bool m_all_dirty = true;
-    bool m_overlay_dirty = true;
-    QSGTransformNode* m_map_transform = nullptr;
     int m_tile_uploads = 0;
 
     // Interaction.
     bool m_panning = false, m_painting = false, m_erase_modifier = false;
     QPointF m_last_pos;
     CellIndex m_last_cell;
-    bool m_cursor_inside = false;
+    bool m_cursor_inside = false, m_hovering = false;
     CellIndex m_cursor_cell;
-    QPointF m_cursor_world;
+    QPointF m_cursor_world, m_hover_pos;
 };
 
 }  // namespace augmap

@@ -10,12 +10,13 @@ namespace augmap {
 
 // The colours of the tile grid. Edited cells look different from robot cells.
 namespace palette {
-inline constexpr QRgb kOccupied = 0xff000000;  // black
-inline constexpr QRgb kFree = 0xffffffff;      // white
-inline constexpr QRgb kUnknown = 0xff9e9e9e;   // grey
-inline constexpr QRgb kAdded = 0xff1565c0;     // operator-added: blue
-inline constexpr QRgb kDeleted = 0xffef5350;   // operator-deleted: red
-inline constexpr QRgb kKeepout = 0xff8e24aa;   // keepout zone tint: purple
+inline constexpr QRgb kOccupied = 0xff000000;       // black
+inline constexpr QRgb kFree = 0xffffffff;           // white
+inline constexpr QRgb kUnknown = 0xff9e9e9e;        // grey
+inline constexpr QRgb kAdded = 0xff1565c0;          // operator-added: blue
+inline constexpr QRgb kDeleted = 0xffef5350;        // operator-deleted: red
+inline constexpr QRgb kKeepout = 0xff8e24aa;        // keepout zone tint: purple
+inline constexpr QRgb kForcedUnknown = 0xff5d4037;  // operator-forced unknown: dark brown
 }  // namespace palette
 
 // A keepout cell: the cell's colour, half-way to the keepout tint.
@@ -28,6 +29,7 @@ constexpr QRgb keepoutTint(QRgb c) {
 
 // Colour of one cell from the robot value g, the merged value h and the operator's edit u.
 constexpr QRgb cellColour(int g, int h, int u) {
+    if (u == kEditUnknown) return palette::kForcedUnknown;
     if (u == kEditOccupied) return palette::kAdded;
     if (u == kEditFree) return g < 0 ? palette::kUnknown : palette::kDeleted;
     if (h >= kOccupiedThreshold) return palette::kOccupied;
@@ -54,7 +56,8 @@ constexpr QRgb modeColour(TileMode mode, int g, int h, int u) {
 
 // The image of cells `rect` of the map (top image row = highest grid row), coloured by
 // cellColour from G, H and the edit layer, keepout cells tinted. G and H share one geometry;
-// either layer may be null.
+// either layer may be null. A rect that is one tile of G's and H's own tiling is coloured
+// straight from the tiles' cells through a colour table (the fast path the view uses).
 QImage renderTile(const TiledGrid& robot, const TiledGrid& merged, const EditLayer* edits,
                   const CellRect& rect, const EditLayer* keepout = nullptr,
                   TileMode mode = TileMode::Merged);

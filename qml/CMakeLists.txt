@@ -12,5 +12,11 @@ qt_add_qml_module(augmap_ui
         MapStatusBar.qml
         HealthPanel.qml
         ToolButtonText.qml
+        PaneLabel.qml
+        ScaleBar.qml
+        LayerToggles.qml
+        MeasureReadout.qml
+        MapViewOverlay.qml
+        MapLegend.qml
 )
 target_link_libraries(augmap_ui PRIVATE augmap_core Qt6::Quick)

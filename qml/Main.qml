@@ -144,14 +144,12 @@ ApplicationWindow {
         anchors.top: parent.top
         anchors.bottom: parent.bottom
         width: visible ? parent.width / 2 - 1 : 0
-        session: sessionController
+        snapshot: sessionController.viewMap
         displayMode: TileGridItem.Robot
         tool: TileGridItem.Pan
-        // The same view as the editable grid.
-        scale: tileGrid.scale
-        viewX: tileGrid.viewX
-        viewY: tileGrid.viewY
-        Label { text: qsTr("robot map"); anchors.left: parent.left; anchors.top: parent.top; anchors.margins: 6; color: "#555" }
+        camera: tileGrid.camera  // one camera: both panes show the same area
+        showEdits: false
+        PaneLabel { text: qsTr("robot map (G)") }
     }
     Rectangle { visible: robotGrid.visible; x: robotGrid.width; width: 2; height: parent.height; color: "#607d8b" }
 
@@ -163,10 +161,15 @@ ApplicationWindow {
         anchors.right: parent.right
         anchors.top: parent.top
         anchors.bottom: parent.bottom
-        session: sessionController
+        snapshot: sessionController.viewMap
+        editLayer: sessionController.editLayer
+        keepoutLayer: sessionController.keepoutLayer
         focus: true
         displayMode: window.viewMode === "robot" ? TileGridItem.Robot
                      : window.viewMode === "difference" ? TileGridItem.Difference : TileGridItem.Merged
+
+        PaneLabel { visible: robotGrid.visible; text: qsTr("merged map (H)") }
+        MapViewOverlay { grid: tileGrid }
 
         Label {
             anchors.centerIn: parent
@@ -176,6 +179,10 @@ ApplicationWindow {
             color: "#555"
         }
     }
+    Connections {
+        target: tileGrid
+        function onPoseCorrectionRequested(x, y, theta, stamp) { sessionController.correctPose(x, y, theta, stamp); }
+    }
 
     HealthPanel {
         session: sessionController
@@ -184,30 +191,10 @@ ApplicationWindow {
         anchors.margins: 8
     }
 
-    Rectangle {
-        // Legend of the cell colours.
+    MapLegend {
         anchors.left: parent.left
         anchors.bottom: parent.bottom
         anchors.margins: 8
-        width: legend.implicitWidth + 16
-        height: legend.implicitHeight + 12
-        color: "#eeffffff"
-        radius: 4
-        Row {
-            id: legend
-            anchors.centerIn: parent
-            spacing: 10
-            Repeater {
-                model: [["#000000", qsTr("occupied")], ["#ffffff", qsTr("free")], ["#9e9e9e", qsTr("unknown")],
-                        ["#1565c0", qsTr("added")], ["#ef5350", qsTr("deleted")], ["#c792d4", qsTr("keepout")]]
-                delegate: Row {
-                    required property var modelData
-                    spacing: 4
-                    Rectangle { width: 12; height: 12; color: modelData[0]; border.color: "#777"; anchors.verticalCenter: parent.verticalCenter }
-                    Label { text: modelData[1] }
-                }
-            }
-        }
     }
 
     FileDialog {

@@ -124,6 +124,24 @@ ToolBar {
             checked: bar.grid.tool === TileGridItem.Pose
             onClicked: bar.grid.tool = TileGridItem.Pose
         }
+        ToolButtonText {
+            objectName: "unknownTool"
+            text: qsTr("Unknown")
+            tip: qsTr("Paint cells back to unknown, whatever the robot saw: ghost rooms, what was seen through glass (U)")
+            checkable: true
+            ButtonGroup.group: tools
+            checked: bar.grid.tool === TileGridItem.Unknown
+            onClicked: bar.grid.tool = TileGridItem.Unknown
+        }
+        ToolButtonText {
+            objectName: "measureTool"
+            text: qsTr("Measure")
+            tip: qsTr("Drag to measure a distance and its direction (M)")
+            checkable: true
+            ButtonGroup.group: tools
+            checked: bar.grid.tool === TileGridItem.Measure
+            onClicked: bar.grid.tool = TileGridItem.Measure
+        }
         ComboBox {
             objectName: "brushBox"
             focusPolicy: Qt.NoFocus

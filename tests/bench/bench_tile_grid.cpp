@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "core/process_stats.h"
-#include "session_controller.h"
 #include "tile_grid_item.h"
 
 using namespace augmap;
@@ -59,12 +58,10 @@ int main(int argc, char** argv) {
     const int frames = argc > 1 ? std::max(50, std::atoi(argv[1])) : 600;
     const int n = 4000;
 
-    SessionController session;
     QQuickWindow window;
     window.resize(1280, 800);
     auto* grid = new TileGridItem(window.contentItem());
     grid->setSize(QSizeF(1280, 800));
-    grid->setSession(&session);
 
     std::shared_ptr<OccupancyGrid> robot = makeBigMap(n);
     auto snap = std::make_shared<MapSnapshot>();
@@ -108,13 +105,13 @@ int main(int argc, char** argv) {
             next->merged = next->robot;
             next->map_updates = ++updates;
             snap = next;
-            session.presentSnapshot(next);
+            grid->setSnapshot(MapSnapshotRef(next));
         }
     });
 
     window.show();
     clock.start();
-    session.presentSnapshot(snap);
+    grid->setSnapshot(MapSnapshotRef(snap));
     presented = true;
     grid->setViewScale(1.0);  // 1 px per cell: the whole 1280 x 800 view is busy with cells
     app.exec();

@@ -1,7 +1,7 @@
 # Qt Quick Test: one runner, one ctest per tst_*.qml (each file its own process), offscreen.
 find_package(Qt6 6.4 REQUIRED COMPONENTS QuickTest QuickControls2)
 
-add_executable(tst_qml_runner tst_qml_runner.cpp)
+add_executable(tst_qml_runner tst_qml_runner.cpp synthetic_map.h)
 set_target_properties(tst_qml_runner PROPERTIES AUTOMOC ON)
 target_link_libraries(tst_qml_runner PRIVATE
     augmap_core augmap_coreplugin augmap_ui augmap_uiplugin
@@ -12,6 +12,7 @@ set(AUGMAP_QML_TESTS
     tst_tools.qml
     tst_send_map.qml
     tst_main_smoke.qml
+    tst_map_view.qml
 )
 foreach(qml_test IN LISTS AUGMAP_QML_TESTS)
     get_filename_component(name ${qml_test} NAME_WE)

@@ -3,6 +3,8 @@
 #include <QQmlEngine>
 #include <QtQuickTest>
 
+#include "synthetic_map.h"
+
 Q_IMPORT_QML_PLUGIN(Augmap_CorePlugin)
 Q_IMPORT_QML_PLUGIN(Augmap_UiPlugin)
 
@@ -11,6 +13,7 @@ class Setup : public QObject {
 public slots:
     void qmlEngineAvailable(QQmlEngine* engine) {
         engine->addImportPath(QStringLiteral("qrc:/qt/qml"));
+        qmlRegisterType<augmap::SyntheticMap>("Augmap.Test", 1, 0, "SyntheticMap");
     }
 };
 

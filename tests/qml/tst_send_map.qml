@@ -27,7 +27,10 @@ Item {
         anchors.left: parent.left
         anchors.right: parent.right
         anchors.bottom: parent.bottom
-        session: session
+        snapshot: session.viewMap
+        editLayer: session.editLayer
+        keepoutLayer: session.keepoutLayer
+        onPoseCorrectionRequested: (x, y, theta, stamp) => session.correctPose(x, y, theta, stamp)
     }
 
     TestCase {

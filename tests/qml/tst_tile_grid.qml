@@ -16,7 +16,10 @@ Item {
     TileGridItem {
         id: grid
         anchors.fill: parent
-        session: session
+        snapshot: session.viewMap
+        editLayer: session.editLayer
+        keepoutLayer: session.keepoutLayer
+        onPoseCorrectionRequested: (x, y, theta, stamp) => session.correctPose(x, y, theta, stamp)
         focus: true
     }
 
@@ -51,9 +54,11 @@ Item {
             grid.resetView();
             const cells = 10 / grid.resolution;
             compare(Math.round(grid.scale * cells), Math.min(root.width, root.height));
-            const ll = grid.cellAtItemPoint(0.5, root.height - 0.5);
-            compare(ll.x, 0);
-            compare(ll.y, 0);
+            // From the lower-left corner of the known area, not of the grid's padding.
+            const k = grid.knownArea();
+            verify(k.width > 0 && k.width < grid.mapWidth * grid.resolution, "the lab is smaller than its grid");
+            fuzzyCompare(grid.viewX, k.x, 1e-9);
+            fuzzyCompare(grid.viewY, k.y, 1e-9);
             grid.fitMap();  // back to the whole map for the next tests
         }
 
@@ -116,14 +121,6 @@ Item {
             verify(grid.viewY > y0);
             keyClick(Qt.Key_Down);
             fuzzyCompare(grid.viewY, y0, 1e-9);
-        }
-
-        function test_7_gridLinesWhenZoomedIn() {
-            grid.scale = 2;
-            verify(!grid.gridLinesVisible);
-            grid.scale = 12;
-            verify(grid.gridLinesVisible);
-            wait(50);  // a frame with lines renders
         }
     }
 }

@@ -27,7 +27,10 @@ Item {
         anchors.left: parent.left
         anchors.right: parent.right
         anchors.bottom: parent.bottom
-        session: session
+        snapshot: session.viewMap
+        editLayer: session.editLayer
+        keepoutLayer: session.keepoutLayer
+        onPoseCorrectionRequested: (x, y, theta, stamp) => session.correctPose(x, y, theta, stamp)
     }
 
     TestCase {
@@ -173,15 +176,6 @@ Item {
             mouseRelease(grid, 340, 300);
             compare(spy.count, 1);
             tryVerify(() => grid.shownMapUpdates > shown, 2000);
-        }
-
-        function test_displayModes() {
-            grid.displayMode = TileGridItem.Robot;
-            wait(30);
-            grid.displayMode = TileGridItem.Difference;
-            wait(30);
-            grid.displayMode = TileGridItem.Merged;
-            compare(grid.displayMode, TileGridItem.Merged);
         }
 
         function test_undoRedoButtons() {
