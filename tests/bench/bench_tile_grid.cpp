@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
     QElapsedTimer clock;
     std::vector<double> pan_ms, live_ms;
     double first_frame_ms = 0;
+    int first_frame_uploads = 0;
     int frame = 0;
     double last = 0;
     std::mt19937 rng(1);
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
         const double now = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
         if (frame == 0) {
             first_frame_ms = now;
+            first_frame_uploads = grid->tileUploads();
         } else if (frame <= frames) {
             (frame <= frames / 2 ? pan_ms : live_ms).push_back(now - last);
         }
@@ -122,8 +124,8 @@ int main(int argc, char** argv) {
                 window.rendererInterface()->graphicsApi() == QSGRendererInterface::Software
                     ? "software"
                     : "rhi");
-    std::printf("first frame (upload of %d tiles): %.1f ms\n", grid->tileUploads() > 0 ? 256 : 0,
-                first_frame_ms);
+    std::printf("first frame (%d of 256 tiles coloured and uploaded): %.1f ms\n",
+                first_frame_uploads, first_frame_ms);
     std::printf("panning:            %zu frames, mean %.2f ms, p50 %.2f, p95 %.2f, max %.2f ms\n",
                 pan_ms.size(), p.mean, p.p50, p.p95, p.max);
     std::printf("panning + live map: %zu frames, mean %.2f ms, p50 %.2f, p95 %.2f, max %.2f ms\n",
