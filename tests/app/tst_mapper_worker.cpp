@@ -4,6 +4,8 @@
 #include <QThread>
 #include <QtTest>
 
+#include <type_traits>
+
 #include "mapper_worker.h"
 
 using namespace augmap;
@@ -64,11 +66,32 @@ private slots:
         spec.scenario_dirs = defaultScenarioDirs(".");
         emit m_sender.speed(0.0);
         emit m_sender.start(std::make_shared<const SourceSpec>(spec));
+        static_assert(std::is_const_v<MapSnapshotPtr::element_type>);
         QTRY_VERIFY_WITH_TIMEOUT(m_snapshots.size() >= 2, 30000);
         const MapSnapshotPtr first = m_snapshots.first();
         QVERIFY(first->robot && first->merged);
         QVERIFY(first->merged->info().sameGeometry(first->robot->info()));
+        // A copy of what the first snapshot holds now; the worker maps on and publishes more,
+        // and must never write into a snapshot it already handed over (nor into its tiles,
+        // which later snapshots share).
+        const GridInfo info = first->robot->info();
+        std::vector<std::int8_t> robot, merged;
+        for (int y = 0; y < info.height; ++y)
+            for (int x = 0; x < info.width; ++x) {
+                robot.push_back(first->robot->at(x, y));
+                merged.push_back(first->merged->at(x, y));
+            }
+        const std::size_t scans = first->scans_processed, poses = first->trajectory->size();
+        const qsizetype seen = m_snapshots.size();
+        QTRY_VERIFY_WITH_TIMEOUT(m_snapshots.size() >= seen + 3, 30000);
         QVERIFY(m_snapshots.last()->scans_processed > first->scans_processed);
+        std::size_t i = 0, same = 0;
+        for (int y = 0; y < info.height; ++y)
+            for (int x = 0; x < info.width; ++x, ++i)
+                same += first->robot->at(x, y) == robot[i] && first->merged->at(x, y) == merged[i];
+        QCOMPARE(same, robot.size());
+        QCOMPARE(first->scans_processed, scans);
+        QCOMPARE(first->trajectory->size(), poses);
     }
 
     // An edit while the robot stands still: the next snapshot shares G whole and every tile of H
