@@ -37,7 +37,9 @@ qt_add_qml_module(augmap_core
     RESOURCE_PREFIX /qt/qml
     OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/qml/Augmap/Core
     SOURCES
-        map_snapshot.h
+        map_snapshot.h map_snapshot_ref.h
+        map_camera.h map_camera.cpp
+        map_palette.h
         local_path.h
         snapshot_builder.h snapshot_builder.cpp
         mapper_worker.h mapper_worker.cpp
@@ -49,6 +51,7 @@ qt_add_qml_module(augmap_core
         edit_layer_model.h edit_layer_model.cpp
         session_controller.h session_controller.cpp
         tile_image.h tile_image.cpp
+        tile_grid_nodes.h tile_grid_nodes.cpp
         tile_grid_item.h tile_grid_item.cpp
         ros_link_status.h ros_link_status.cpp
 )

@@ -17,6 +17,8 @@
 #include "run_status.h"
 
 class QSettings;
+#include "map_snapshot_ref.h"
+#include "merge/merger.h"
 
 namespace augmap {
 
@@ -43,6 +45,8 @@ class SessionController : public QObject {
     Q_PROPERTY(bool autoSync READ autoSync WRITE setAutoSync NOTIFY settingsChanged)
     Q_PROPERTY(ViewMode viewMode READ viewMode WRITE setViewMode NOTIFY settingsChanged)
     Q_PROPERTY(bool viewIsLatest READ viewIsLatest NOTIFY viewSnapshotChanged)
+    // The snapshot shown in the view, for TileGridItem.snapshot.
+    Q_PROPERTY(augmap::MapSnapshotRef viewMap READ viewMap NOTIFY viewSnapshotChanged)
     Q_PROPERTY(quint64 acknowledgedRevision READ acknowledgedRevision NOTIFY editsAcknowledged)
     Q_PROPERTY(int lastSentCount READ lastSentCount NOTIFY editsSent)
     Q_PROPERTY(QString lastError READ lastError NOTIFY errorOccurred)
@@ -85,6 +89,7 @@ public:
 
     // The snapshot shown in the view (the last acquired one).
     MapSnapshotPtr viewSnapshot() const { return m_view; }
+    MapSnapshotRef viewMap() const { return MapSnapshotRef(m_view); }
     // The newest snapshot from the worker.
     MapSnapshotPtr latestSnapshot() const { return m_status.latest(); }
     // Shows `s` as the newest snapshot of the current run (a loaded map, a test, a benchmark).

@@ -104,6 +104,8 @@ QtObject {
     readonly property Action revertTool: ToolAction { text: qsTr("Re&vert"); shortcut: "V"; tool: TileGridItem.Revert; iconName: "revert" }
     readonly property Action poseTool: ToolAction { text: qsTr("P&ose"); shortcut: "P"; tool: TileGridItem.Pose; iconName: "pose" }
     readonly property Action keepoutTool: ToolAction { text: qsTr("&Keepout"); shortcut: "K"; tool: TileGridItem.Keepout; iconName: "keepout" }
+    readonly property Action unknownTool: ToolAction { text: qsTr("&Unknown"); shortcut: "U"; tool: TileGridItem.Unknown; iconName: "unknown" }
+    readonly property Action measureTool: ToolAction { text: qsTr("&Measure"); shortcut: "M"; tool: TileGridItem.Measure; iconName: "measure" }
 
     // View
     readonly property Action zoomIn: Action {

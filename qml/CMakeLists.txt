@@ -19,11 +19,18 @@ qt_add_qml_module(augmap_ui
         AppMenuItem.qml
         SaveFileDialog.qml
         PlotsWindow.qml
+        PaneLabel.qml
+        ScaleBar.qml
+        LayerToggles.qml
+        MeasureReadout.qml
+        MapViewOverlay.qml
+        MapLegend.qml
     RESOURCES
         icons/add.svg
         icons/delete.svg
         icons/erase.svg
         icons/keepout.svg
+        icons/measure.svg
         icons/line.svg
         icons/open.svg
         icons/pan.svg
@@ -35,6 +42,7 @@ qt_add_qml_module(augmap_ui
         icons/revert.svg
         icons/save.svg
         icons/undo.svg
+        icons/unknown.svg
         icons/zoom-in.svg
         icons/zoom-out.svg
 )

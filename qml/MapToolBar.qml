@@ -86,6 +86,10 @@ ToolBar {
                      tip: bar.acts.tip(qsTr("Pose: press where the robot really is, drag towards its heading"), action) }
         IconButton { objectName: "keepoutTool"; action: bar.acts.keepoutTool
                      tip: bar.acts.tip(qsTr("Keepout: paint a keepout zone for nav2 (Shift-drag erases)"), action) }
+        IconButton { objectName: "unknownTool"; action: bar.acts.unknownTool
+                     tip: bar.acts.tip(qsTr("Unknown: paint cells back to unknown, whatever the robot saw (ghost rooms, what was seen through glass)"), action) }
+        IconButton { objectName: "measureTool"; action: bar.acts.measureTool
+                     tip: bar.acts.tip(qsTr("Measure: drag to measure a distance and its direction"), action) }
         ComboBox {
             id: brushBox
             objectName: "brushBox"

@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "core/process_stats.h"
-#include "session_controller.h"
 #include "tile_grid_item.h"
 
 using namespace augmap;
@@ -59,12 +58,10 @@ int main(int argc, char** argv) {
     const int frames = argc > 1 ? std::max(50, std::atoi(argv[1])) : 600;
     const int n = 4000;
 
-    SessionController session;
     QQuickWindow window;
     window.resize(1280, 800);
     auto* grid = new TileGridItem(window.contentItem());
     grid->setSize(QSizeF(1280, 800));
-    grid->setSession(&session);
 
     std::shared_ptr<OccupancyGrid> robot = makeBigMap(n);
     auto snap = std::make_shared<MapSnapshot>();
@@ -76,6 +73,7 @@ int main(int argc, char** argv) {
     QElapsedTimer clock;
     std::vector<double> pan_ms, live_ms;
     double first_frame_ms = 0;
+    int first_frame_uploads = 0;
     int frame = 0;
     double last = 0;
     std::mt19937 rng(1);
@@ -86,6 +84,7 @@ int main(int argc, char** argv) {
         const double now = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
         if (frame == 0) {
             first_frame_ms = now;
+            first_frame_uploads = grid->tileUploads();
         } else if (frame <= frames) {
             (frame <= frames / 2 ? pan_ms : live_ms).push_back(now - last);
         }
@@ -108,13 +107,13 @@ int main(int argc, char** argv) {
             next->merged = next->robot;
             next->map_updates = ++updates;
             snap = next;
-            session.presentSnapshot(next);
+            grid->setSnapshot(MapSnapshotRef(next));
         }
     });
 
     window.show();
     clock.start();
-    session.presentSnapshot(snap);
+    grid->setSnapshot(MapSnapshotRef(snap));
     presented = true;
     grid->setViewScale(1.0);  // 1 px per cell: the whole 1280 x 800 view is busy with cells
     app.exec();
@@ -125,8 +124,8 @@ int main(int argc, char** argv) {
                 window.rendererInterface()->graphicsApi() == QSGRendererInterface::Software
                     ? "software"
                     : "rhi");
-    std::printf("first frame (upload of %d tiles): %.1f ms\n", grid->tileUploads() > 0 ? 256 : 0,
-                first_frame_ms);
+    std::printf("first frame (%d of 256 tiles coloured and uploaded): %.1f ms\n",
+                first_frame_uploads, first_frame_ms);
     std::printf("panning:            %zu frames, mean %.2f ms, p50 %.2f, p95 %.2f, max %.2f ms\n",
                 pan_ms.size(), p.mean, p.p50, p.p95, p.max);
     std::printf("panning + live map: %zu frames, mean %.2f ms, p50 %.2f, p95 %.2f, max %.2f ms\n",
