@@ -76,6 +76,26 @@ public:
     RosNode(const NodeOptions& opts, NodeSink sink, const std::vector<std::string>& names)
         : m_opts(opts), m_sink(std::move(sink)), m_nh(), m_pnh("~"), m_tf(ros::Duration(120.0)) {
         readSettings(names);
+        registerWithMaster();
+        // Scans wait (up to kTfWait) for the odometry tf at their stamp, as slam_gmapping's
+        // tf MessageFilter; retried on every scan and on this timer (same spinner thread).
+        m_retry = m_nh.createWallTimer(ros::WallDuration(0.02),
+                                       [this](const ros::WallTimerEvent&) { drainScans(); });
+        m_spinner = std::make_unique<ros::AsyncSpinner>(1);
+        m_spinner->start();
+        m_publisher = std::thread([this] { publisherLoop(); });
+        m_tf_thread = std::thread([this] { tfLoop(); });
+        m_monitor = std::thread([this] { monitorLoop(); });
+    }
+
+    ~RosNode() override { shutdown(); }
+
+    // Advertises and subscribes everything (again, when the master came back: roscpp does not
+    // re-register with a restarted master by itself).
+    void registerWithMaster() {
+        std::lock_guard lock(m_handles_mutex);
+        const NodeOptions& opts = m_opts;
+        m_listener.reset();
         m_listener = std::make_unique<tf2_ros::TransformListener>(m_tf, m_nh, true);
         m_broadcaster = std::make_unique<tf2_ros::TransformBroadcaster>();
         m_map_pub = m_nh.advertise<nav_msgs::OccupancyGrid>(opts.map_topic, 1, true);
@@ -91,18 +111,16 @@ public:
             m_odom_sub = m_nh.subscribe(opts.odom_topic, 200, &RosNode::onOdom, this);
         // A deep queue: a busy machine must not lose scans before they are counted.
         m_scan_sub = m_nh.subscribe(opts.scan_topic, 200, &RosNode::onScanArrived, this);
-        // Scans wait (up to kTfWait) for the odometry tf at their stamp, as slam_gmapping's
-        // tf MessageFilter; retried on every scan and on this timer (same spinner thread).
-        m_retry = m_nh.createWallTimer(ros::WallDuration(0.02),
-                                       [this](const ros::WallTimerEvent&) { drainScans(); });
-        m_spinner = std::make_unique<ros::AsyncSpinner>(1);
-        m_spinner->start();
-        m_publisher = std::thread([this] { publisherLoop(); });
-        m_tf_thread = std::thread([this] { tfLoop(); });
-        m_monitor = std::thread([this] { monitorLoop(); });
     }
 
-    ~RosNode() override { shutdown(); }
+    // Drops every registration (the master is gone; a new one knows none of them).
+    void unregisterAll() {
+        std::lock_guard lock(m_handles_mutex);
+        for (ros::Subscriber* sub : {&m_edit_sub, &m_tf_sub, &m_imu_sub, &m_odom_sub, &m_scan_sub})
+            sub->shutdown();
+        for (ros::Publisher* pub : {&m_map_pub, &m_meta_pub, &m_unity_pub, &m_robot_pub})
+            pub->shutdown();
+    }
 
     void publish(PlainMaps maps) override {
         {
@@ -397,7 +415,10 @@ private:
                 if (m_stop) return;
                 maps = std::move(*m_pending);
                 m_pending.reset();
+                m_last_sent = maps;  // sent again to a master that came back
             }
+            std::lock_guard handles(m_handles_mutex);
+            if (!m_map_pub) continue;  // the master is gone: sent again once it is back
             const ros::Time stamp(std::max(0.0, maps.stamp));
             const std::string& frame = m_settings.map_frame;
             nav_msgs::OccupancyGrid m;
@@ -448,6 +469,7 @@ private:
             t.header.stamp = stamp;
             t.header.frame_id = m_settings.map_frame;
             t.child_frame_id = m_settings.odom_frame;
+            std::lock_guard handles(m_handles_mutex);
             m_broadcaster->sendTransform(t);
         }
     }
@@ -458,11 +480,22 @@ private:
         for (;;) {
             const bool up = ros::master::check();
             if (up != was || first) {
+                const std::string uri = ros::master::getURI();
+                if (!up) {
+                    warn("master " + uri + " unreachable; waiting for it to come back");
+                    unregisterAll();
+                } else if (!first) {
+                    registerWithMaster();
+                    {
+                        std::lock_guard lock(m_mutex);  // /map again, latched for the new master
+                        if (!m_pending && m_last_sent) m_pending = m_last_sent;
+                    }
+                    m_cv.notify_all();
+                    warn("master " + uri + " is back: topics registered again");
+                }
                 if (m_sink.connection)
-                    m_sink.connection(
-                        up, up ? "connected to " + ros::master::getURI()
-                               : "master " + ros::master::getURI() + " unreachable; retrying");
-                if (!up) warn("master " + ros::master::getURI() + " unreachable");
+                    m_sink.connection(up, up ? (first ? "connected to " : "reconnected to ") + uri
+                                             : "master " + uri + " unreachable; retrying");
                 was = up;
                 first = false;
             }
@@ -485,7 +518,8 @@ private:
 
     std::mutex m_mutex;  // m_pending, m_stop
     std::condition_variable m_cv;
-    std::optional<PlainMaps> m_pending;
+    std::optional<PlainMaps> m_pending, m_last_sent;
+    std::mutex m_handles_mutex;  // publishers, subscribers, listener and broadcaster
     bool m_stop = false;
     const std::int8_t* m_last_h = nullptr;  // publisher thread only
 

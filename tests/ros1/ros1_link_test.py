@@ -11,6 +11,7 @@ down, 0.1 m ahead of the base; NaN / inf ranges) or from a real CARMEN log, play
   - an /Edited_map (another geometry: 0.1 m cells) shows in /map and /map_to_unity by Table I
     and is still there 20 publications later;
   - malformed edits and bad scans are refused (logged, counted) while the node keeps publishing;
+  - the master going away and coming back is reported and recovered from;
   - SIGINT makes the node write map.yaml, map.pgm, trajectory.txt, metrics.json and exit 0.
 Exit 77 (skip) when the real log is absent.
 """
@@ -171,6 +172,8 @@ def main():
     ap.add_argument('--cli', required=True)
     ap.add_argument('--helper', required=True)
     ap.add_argument('--make-bag', required=True)
+    ap.add_argument('--map-check', default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                        'map_cell_check.py'))
     ap.add_argument('--state', required=True)
     ap.add_argument('--scenario')
     ap.add_argument('--log')
@@ -417,6 +420,26 @@ def run(a, uri, env, procs):
     late_sub.unregister()
     for s in subs:
         s.unregister()
+
+    if edits:
+        # The master goes away and comes back (same port): the node says so, registers again
+        # and a new client gets the latched /map with the edit in it.
+        master.send_signal(signal.SIGINT)
+        master.wait(10)
+        check(wait_for(lambda: 'unreachable' in open(os.path.join(st, 'augmap.log')).read(), 10),
+              'the node reports the master gone')
+        procs.start('rosmaster-again', ['/usr/bin/python3', '/usr/bin/rosmaster', '--core',
+                                        '-p', uri.rsplit(':', 1)[1]], st, env)
+        check(wait_for(master_up, 15), 'rosmaster back on ' + uri)
+        check(wait_for(lambda: 'is back: topics registered again' in
+                       open(os.path.join(st, 'augmap.log')).read(), 15),
+              'the node registers again with the new master')
+        x0, y0, x1, y1, _ = edits[0]
+        seen = subprocess.run(['/usr/bin/python3', a.map_check, '%.4f' % ((x0 + x1) / 2),
+                               '%.4f' % ((y0 + y1) / 2), '100', '20'], env=env,
+                              capture_output=True, text=True)
+        check(seen.returncode == 0, 'after the master came back, /map (with the edit) reaches a '
+              'new client: ' + seen.stdout.strip())
 
     node.send_signal(signal.SIGINT)
     try:
