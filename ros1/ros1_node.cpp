@@ -542,17 +542,26 @@ private:
     std::thread m_publisher, m_tf_thread, m_monitor;
 };
 
-std::once_flag g_init_once;
+std::mutex g_init_mutex;
+bool g_node_created = false;  // roscpp joins the graph once per process
 
 }  // namespace
 
 std::unique_ptr<Node> startNode(const NodeOptions& opts, NodeSink sink,
                                 const std::vector<std::string>& mapper_param_names,
                                 double wait_seconds) {
-    if (ros::isInitialized() && ros::isShuttingDown())
-        throw std::runtime_error("ROS was shut down in this process; it cannot join again");
-    bool first = false;
-    std::call_once(g_init_once, [&] {
+    std::lock_guard init_lock(g_init_mutex);
+    if (g_node_created || (ros::isInitialized() && ros::isShuttingDown()))
+        throw std::runtime_error(
+            "the ROS node already ran in this process and roscpp cannot join again: restart "
+            "augmap to connect to ROS again");
+    if (ros::isInitialized()) {
+        // An earlier attempt found no master: try again, with the same master (fixed at init).
+        if (!opts.master_uri.empty() && opts.master_uri != ros::master::getURI())
+            throw std::runtime_error("this process already chose the ROS master " +
+                                     ros::master::getURI() + "; restart augmap to use " +
+                                     opts.master_uri);
+    } else {
         std::vector<std::string> args = {opts.node_name};
         for (const std::string& a : opts.args) args.push_back(a);
         if (!opts.master_uri.empty()) args.push_back("__master:=" + opts.master_uri);
@@ -560,9 +569,7 @@ std::unique_ptr<Node> startNode(const NodeOptions& opts, NodeSink sink,
         for (std::string& a : args) argv.push_back(a.data());
         int argc = static_cast<int>(argv.size());
         ros::init(argc, argv.data(), opts.node_name, ros::init_options::NoSigintHandler);
-        first = true;
-    });
-    if (!first) throw std::runtime_error("the ROS node was already started in this process");
+    }
     if (sink.connection) sink.connection(false, "waiting for the master " + ros::master::getURI());
     const auto t0 = std::chrono::steady_clock::now();
     while (!ros::master::check()) {
@@ -573,6 +580,7 @@ std::unique_ptr<Node> startNode(const NodeOptions& opts, NodeSink sink,
                                      " not reachable (set ROS_MASTER_URI)");
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
+    g_node_created = true;
     return std::make_unique<RosNode>(opts, std::move(sink), mapper_param_names);
 }
 
