@@ -242,7 +242,9 @@ def run(a, uri, env, procs):
     proxy.setParam('/test', '/use_sim_time', True)
     out = os.path.join(st, 'out')
     node = procs.start('augmap', [a.cli, 'ros', '--out', out, '--wait', '15',
-                                  '_map_update_interval:=0.5'], st, env)
+                                  '_map_update_interval:=0.5',
+                                  # 25 Hz: a loaded machine's stalled sim clock skips a tick
+                                  '_transform_publish_period:=0.04'], st, env)
 
     import rospy
     from nav_msgs.msg import OccupancyGrid
@@ -291,7 +293,7 @@ def run(a, uri, env, procs):
     time.sleep(2.0)
     window = tf_times[n0:]
     rate = (len(window) - 1) / (window[-1] - window[0]) if len(window) > 1 else 0.0
-    check(rate >= 19.5, 'tf map -> odom at %.1f Hz (>= 20 Hz)' % rate)
+    check(rate >= 20.0, 'tf map -> odom at %.1f Hz (>= 20 Hz)' % rate)
 
     edits = []
     edit_count = None
