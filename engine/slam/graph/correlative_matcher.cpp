@@ -71,6 +71,17 @@ CorrelativeResult matchCorrelative(const LikelihoodField& field, std::span<const
             r.cy.push_back(static_cast<int>(std::floor((init.y + s * p.x + c * p.y) * inv)));
         }
     }
+    // The prior's factor of a block of offsets: its largest value, at the block's offset nearest
+    // to zero (so that bounds stay bounds).
+    const double tcost = window.translation_cost * res * res, rcost = window.rotation_cost;
+    auto nearest = [](int lo, int size) {
+        return lo > 0 ? lo : (lo + size - 1 < 0 ? lo + size - 1 : 0);
+    };
+    auto prior = [&](int a, int ix, int iy, int size) {
+        if (tcost == 0.0 && rcost == 0.0) return 1.0;
+        const double nx = nearest(ix, size), ny = nearest(iy, size), th = (a - na) * astep;
+        return std::exp(-(tcost * (nx * nx + ny * ny) + rcost * th * th));
+    };
     // Depth-first branch and bound: children in descending score, pruned by the best leaf.
     double best = min_score;
     Candidate best_c;
@@ -117,7 +128,14 @@ CorrelativeResult matchCorrelative(const LikelihoodField& field, std::span<const
     Pose2D p{init.x + best_c.ix * res, init.y + best_c.iy * res,
              normalizeAngle(init.theta + (best_c.angle - na) * astep)};
     // Refinement below the cell size and the angular step on the interpolated field.
-    double score = scoreAt(field, points, p);
+    auto total = [&](const Pose2D& q) {
+        const double dx = q.x - init.x, dy = q.y - init.y,
+                     dt = normalizeAngle(q.theta - init.theta);
+        return scoreAt(field, points, q) *
+               std::exp(-(window.translation_cost * (dx * dx + dy * dy) +
+                          window.rotation_cost * dt * dt));
+    };
+    double score = total(p);
     double lstep = res / 2, tstep = astep / 2;
     for (int it = 0; it < 4; ++it) {
         bool moved = true;
@@ -127,7 +145,7 @@ CorrelativeResult matchCorrelative(const LikelihoodField& field, std::span<const
                                      {0, -lstep, 0}, {0, 0, tstep},  {0, 0, -tstep}};
             for (const Pose2D& d : steps) {
                 const Pose2D q{p.x + d.x, p.y + d.y, normalizeAngle(p.theta + d.theta)};
-                const double sq = scoreAt(field, points, q);
+                const double sq = total(q);
                 if (sq > score) {
                     score = sq;
                     p = q;

@@ -11,6 +11,11 @@ namespace augmap {
 struct MatchWindow {
     double xy = 0.4;      // translation half-width, metres
     double theta = 0.25;  // rotation half-width, radians
+    // Prior towards the initial pose: the score is multiplied by
+    // exp(-(translation_cost |t|^2 + rotation_cost theta^2)) of the offset, so that along a bare
+    // corridor (every offset scores alike) the prediction wins, not the window's edge.
+    double translation_cost = 0.0;  // per square metre
+    double rotation_cost = 0.0;     // per square radian
 };
 
 struct CorrelativeResult {

@@ -42,11 +42,15 @@ NodeScan GraphMapper::prepare(const LaserScan& scan) const {
     n.ends.reserve(ps.end_x.size());
     for (std::size_t i = 0; i < ps.end_x.size(); ++i) n.ends.push_back({ps.end_x[i], ps.end_y[i]});
     n.hit = ps.end_hit;
-    // Matching points: hits within match_range, thinned to one per half cell of arc.
+    // Matching points: hits within match_range, and short of the sensor's range by a margin (a
+    // hit at the edge of the range has no map to fall on yet: scoring it would pull the match
+    // back along a corridor), thinned to one per half cell of arc.
     const double min_gap = 0.5 * m_params.resolution;
+    const double reach =
+        std::min(m_params.match_range, static_cast<double>(scan.range_max) - m_params.match_margin);
     for (std::size_t i = 0; i < ps.hit_x.size(); ++i) {
         const Point2 p{ps.hit_x[i], ps.hit_y[i]};
-        if (std::hypot(p.x, p.y) > m_params.match_range) continue;
+        if (std::hypot(p.x - ps.laser_x, p.y - ps.laser_y) > reach) continue;
         if (!n.match.empty() &&
             std::hypot(p.x - n.match.back().x, p.y - n.match.back().y) < min_gap)
             continue;
@@ -68,16 +72,37 @@ std::vector<Point2> GraphMapper::worldPoints(std::size_t first, std::size_t last
     for (std::size_t i = first; i <= last && i < m_scans.size(); ++i) {
         if (i >= skip_from) break;
         const Pose2D& p = m_graph.pose(i);
-        for (const Point2& q : m_scans[i].match) {
-            const Point2 w = apply(p, q);
-            if (std::hypot(w.x - around.x, w.y - around.y) > range) continue;
+        // Every hit of the node (to the full drawing range) is a reference point, and so is
+        // the surface between two neighbouring hits close enough to be one surface: far from
+        // the sensor the beams hit a wall sparsely, and a dotted wall would pull matches
+        // towards where the reference is dense.
+        const NodeScan& ns = m_scans[i];
+        auto keep = [&](const Point2& w) {
+            if (std::hypot(w.x - around.x, w.y - around.y) > range) return;
             if (!forced.empty()) {
                 // The operator forced this cell free (a chair erased): not a reference point.
                 auto f = forced.find({static_cast<std::int64_t>(std::floor(w.x * inv)),
                                       static_cast<std::int64_t>(std::floor(w.y * inv))});
-                if (f != forced.end() && f->second < kOccupiedThreshold) continue;
+                if (f != forced.end() && f->second < kOccupiedThreshold) return;
             }
             pts.push_back(w);
+        };
+        const double step = m_params.resolution;
+        for (std::size_t b = 0; b < ns.ends.size(); ++b) {
+            if (!ns.hit[b]) continue;
+            const Point2 w = apply(p, ns.ends[b]);
+            keep(w);
+            if (b + 1 < ns.ends.size() && ns.hit[b + 1]) {
+                const Point2 q = apply(p, ns.ends[b + 1]);
+                const double d = std::hypot(q.x - w.x, q.y - w.y);
+                if (d > step && d < m_params.fill_gap) {
+                    const int n = static_cast<int>(d / step);
+                    for (int k = 1; k < n; ++k) {
+                        const double t = static_cast<double>(k) / n;
+                        keep({w.x + t * (q.x - w.x), w.y + t * (q.y - w.y)});
+                    }
+                }
+            }
         }
     }
     return pts;
@@ -149,7 +174,8 @@ bool GraphMapper::addScan(const LaserScan& scan) {
     if (!r.found || r.score < m_params.local_retry_score) {
         const CorrelativeResult w =
             matchCorrelative(field, ns.match, predicted,
-                             {wide, std::min(3.1, m_params.local_angle * m_params.wide_factor)},
+                             {wide, std::min(3.1, m_params.local_angle * m_params.wide_factor),
+                              m_params.local_translation_cost, m_params.local_rotation_cost},
                              std::max(m_params.local_min_score, r.score));
         if (w.found && w.score > r.score) r = w;
     }
@@ -265,13 +291,26 @@ std::optional<int> GraphMapper::verifyAndAdd(std::size_t from, std::size_t to,
     const std::size_t edge = m_graph.addEdge(e);
     // Already consistent: kept without solving now (solved with the next closure that moves).
     const bool small = it < 0.5 * m_params.check_translation && ir < 0.5 * m_params.check_rotation;
-    if (!small || !automatic) {
+    if (small && automatic && ++m_pending >= m_params.optimize_every) {
+        optimize();  // the consistent closures gathered so far, all at once
+    } else if (!small || !automatic) {
+        m_pending = 0;
         const std::vector<Pose2D> before = m_graph.poses();
         std::vector<double> res_before;
         for (const ClosureEntry& c : m_closures) {
             const Pose2D r = m_graph.residual(c.edge);
             res_before.push_back(std::hypot(r.x, r.y));
         }
+        // Chain constraints, in their own sigmas: a closure that only fits by tearing the
+        // chain somewhere is not consistent with it.
+        auto sigmas = [&](std::size_t ed) {
+            const GraphEdge& g = m_graph.edge(ed);
+            const Pose2D r = m_graph.residual(ed);
+            return std::max(std::hypot(r.x, r.y) / g.sigma_xy, std::abs(r.theta) / g.sigma_theta);
+        };
+        std::vector<double> chain_before(m_graph.edges().size(), 0.0);
+        for (std::size_t ed = 0; ed < edge; ++ed)
+            if (m_graph.edge(ed).enabled && !m_graph.edge(ed).robust) chain_before[ed] = sigmas(ed);
         m_graph.optimize();
         ++m_stats.optimizations;
         if (automatic) {
@@ -286,6 +325,9 @@ std::optional<int> GraphMapper::verifyAndAdd(std::size_t from, std::size_t to,
                 reject = bad(m_closures[c].edge,
                              std::max(m_params.check_translation, 2.0 * res_before[c]));
             }
+            for (std::size_t ed = 0; !reject && ed < edge; ++ed)
+                if (m_graph.edge(ed).enabled && !m_graph.edge(ed).robust)
+                    reject = sigmas(ed) > std::max(m_params.check_sigmas, 2.0 * chain_before[ed]);
             if (reject) {
                 m_graph.setEdgeEnabled(edge, false);
                 m_graph.setPoses(before);
@@ -304,6 +346,7 @@ std::optional<int> GraphMapper::verifyAndAdd(std::size_t from, std::size_t to,
 }
 
 void GraphMapper::optimize() {
+    m_pending = 0;
     m_graph.optimize();
     ++m_stats.optimizations;
     redrawMoved();

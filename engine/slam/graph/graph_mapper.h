@@ -128,6 +128,7 @@ private:
     double m_last_score = 0.0;
     int m_updates = 0;
     std::size_t m_since_loop = 0;
+    int m_pending = 0;                   // consistent closures added since the last optimisation
     std::vector<Point2> m_prior_points;  // occupied cells of a resumed session's map
 };
 
