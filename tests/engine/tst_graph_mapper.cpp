@@ -21,7 +21,8 @@ namespace {
 // A ring corridor (20 m x 12 m, 2 m wide), a short-range LIDAR and odometry that overstates
 // distance by 3 %: along the bare corridors the walls say nothing about progress, so scan
 // matching alone drifts around the ring. Pillars mark the first corridor, so the return there
-// can be recognised; `overlap` metres of it are driven again at the end.
+// can be recognised; `overlap` metres of it are driven again at the end (a negative overlap
+// stops the drive that far short of the start, on the way down the west corridor).
 Scenario ringScenario(double overlap = 7.0) {
     nlohmann::json pillars = nlohmann::json::array();
     const double xs[] = {2.6, 4.1, 4.9, 6.8, 8.0};
@@ -61,7 +62,9 @@ Scenario ringScenario(double overlap = 7.0) {
         {"imu", {{"enabled", false}}},
         {"tour",
          {{"start", {{"x", 1.0}, {"y", 1.0}, {"theta_deg", 0}}},
-          {"waypoints", {{19, 1}, {19, 11}, {1, 11}, {1, 1}, {1.0 + overlap, 1}}},
+          {"waypoints", overlap >= 0
+                            ? nlohmann::json{{19, 1}, {19, 11}, {1, 11}, {1, 1}, {1.0 + overlap, 1}}
+                            : nlohmann::json{{19, 1}, {19, 11}, {1, 11}, {1, 1.0 - overlap}}},
           {"max_linear_speed", 0.6},
           {"max_angular_speed_deg", 60}}}};
     return parseScenario(doc, "ring (built by tst_graph_mapper)");
@@ -407,6 +410,28 @@ private slots:
         QCOMPARE(still, std::size_t(0));
     }
 
+    void handClosureFixesTooLittleOverlap() {
+        // The drive stops 5 m short of the start, 4 m of sensor range: too little overlap for
+        // the automatic search (its match cannot reach loop_min_score). The operator, who knows
+        // where the robot is, drags the last node onto its place.
+        const Sim& sc = ringSim(-5.0);
+        GraphMapper m{chained()};
+        const Run r = runRing(m, sc);
+        QVERIFY(m.closures().empty());
+        const MapAccuracy before = computeMapAccuracy(r.map, r.ground_truth, r.map_in_truth);
+        const std::size_t k = m.nodeCount() - 1;
+        const Pose2D truth = trueNodePose(m, r, k);
+        QVERIFY(m.addManualClosure(k, {truth.x + 0.1, truth.y + 0.1, truth.theta}));
+        const double ate = ateOf(m.trajectory(), r.truth);
+        const MapAccuracy after = computeMapAccuracy(m.map(), r.ground_truth, r.map_in_truth);
+        qInfo(
+            "too little overlap: no automatic closure; by hand ATE %.3f -> %.3f m, F1 %.3f -> "
+            "%.3f (precision %.3f -> %.3f, recall %.3f -> %.3f)",
+            r.ate, ate, before.f1, after.f1, before.precision, after.precision, before.recall,
+            after.recall);
+        QVERIFY(ate < 0.5 * r.ate);
+    }
+
     void mapIsRenderedIncrementally() {
         const Sim& sc = ringSim();
         GraphMapper m{chained()};
@@ -415,9 +440,6 @@ private slots:
         const OccupancyGrid b = m.map();
         QCOMPARE(m.graphMap().lastRenderedTiles(), std::size_t(0));
         QVERIFY(a.data() == b.data());
-        // Rendering from scratch (a fresh map drawn from the same nodes) gives the same cells.
-        GraphMap fresh(m.params().resolution, m.params().occ_thresh);
-        (void)fresh;
         QCOMPARE(m.name(), std::string("graph (pose graph)"));
     }
 };

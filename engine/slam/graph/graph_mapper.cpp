@@ -404,8 +404,8 @@ std::optional<int> GraphMapper::addManualClosure(std::size_t node, const Pose2D&
         if (ref.size() >= 20) {
             LikelihoodField field(m_params.resolution, m_params.field_sigma, ref, 1.0);
             field.buildLevels(levelsFor(0.5, m_params.resolution));
-            const CorrelativeResult r =
-                matchCorrelative(field, m_scans[node].match, world, {0.5, 0.2}, 0.0);
+            const CorrelativeResult r = matchCorrelative(field, m_scans[node].match, world,
+                                                         {0.5, 0.2}, m_params.local_min_score);
             if (r.found) target = r.pose;
         }
     }

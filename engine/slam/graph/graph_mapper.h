@@ -74,7 +74,8 @@ public:
     std::vector<LoopClosure> closures() const;
     // Operator's closure: node `node` belongs at `world` (map frame). Tied to the nearest node
     // that is not one of its neighbours in the chain; with `refine` its scan is first matched
-    // around `world` (0.5 m, 0.2 rad). The graph is re-optimised. Returns the closure id, or
+    // around `world` (0.5 m, 0.2 rad; kept only if it scores local_min_score, else the drop
+    // pose stands). The graph is re-optimised. Returns the closure id, or
     // nullopt when there is no node to tie it to or the node index is bad.
     std::optional<int> addManualClosure(std::size_t node, const Pose2D& world, bool refine = true);
     // Disables (removes) or re-enables a closure, automatic or manual, and re-optimises: this is
