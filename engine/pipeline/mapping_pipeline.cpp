@@ -4,6 +4,8 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "slam/graph/graph_mapper.h"
+
 namespace augmap {
 
 MappingPipeline::MappingPipeline(std::unique_ptr<SensorSource> source,
@@ -59,6 +61,23 @@ void MappingPipeline::resetPose(const Pose2D& p, std::optional<double> stamp) {
         now = p.compose(then.between(m_recent_odom.back().second));
     }
     m_mapper->resetPose(now);
+}
+
+std::optional<int> MappingPipeline::addManualClosure(double scan_stamp, const Pose2D& world) {
+    auto* g = dynamic_cast<GraphMapper*>(m_mapper.get());
+    if (!g) return std::nullopt;
+    const std::optional<std::size_t> node = g->nodeAt(scan_stamp);
+    if (!node) return std::nullopt;
+    std::optional<int> id = g->addManualClosure(*node, world);
+    if (id) m_maps_touched = true;
+    return id;
+}
+
+bool MappingPipeline::setClosureEnabled(int id, bool enabled) {
+    auto* g = dynamic_cast<GraphMapper*>(m_mapper.get());
+    if (!g || !g->setClosureEnabled(id, enabled)) return false;
+    m_maps_touched = true;
+    return true;
 }
 
 void MappingPipeline::resumeFrom(OccupancyGrid prior, std::vector<TimedPose> trajectory,
@@ -121,6 +140,7 @@ MapUpdate MappingPipeline::publish() {
     u.scans_processed = m_scans;
     u.map_updates = ++m_publications;
     u.health = m_mapper->health();
+    u.closures = m_mapper->loopClosures();
     u.progress = m_source->progress();
     return u;
 }

@@ -25,6 +25,7 @@ struct MapUpdate {
     std::size_t scans_processed = 0;
     std::size_t map_updates = 0;  // count of published maps so far (this one included)
     MapperHealth health;
+    std::vector<LoopClosure> closures;  // graph mapper: every closure kept, disabled ones flagged
     double progress = 0.0;
 };
 
@@ -67,6 +68,13 @@ public:
     // robot kept moving): the pose now is `p` carried forward by the wheel odometry since then.
     // A stamp older than the odometry kept (the last 60 s) or unknown is taken as now.
     void resetPose(const Pose2D& p, std::optional<double> stamp = std::nullopt);
+    // Operator's loop closure (graph mapper): the node of the scan nearest in time to
+    // `scan_stamp` belongs at `world` (map frame). Returns the closure's id; nullopt when the
+    // mapper is not a graph mapper or there is nothing to tie the node to.
+    std::optional<int> addManualClosure(double scan_stamp, const Pose2D& world);
+    // Removes (enabled = false) or restores a closure, automatic or manual: the undo of both.
+    // False when the mapper is not a graph mapper or the id is unknown.
+    bool setClosureEnabled(int id, bool enabled);
     // Resumes a saved session: readings before `stamp` are skipped unmapped; at the first scan
     // from `stamp` on, the mapper starts at the trajectory's last pose and maps on over `prior`
     // (its known cells enter every hypothesis's map). Published trajectories start with

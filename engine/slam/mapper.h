@@ -19,6 +19,19 @@ struct MapperHealth {
     int map_updates = 0;       // scans integrated into the map
 };
 
+enum class ClosureKind { Automatic, Manual };
+
+// A loop closure of a graph mapper: node `to` seen from the older node `from`.
+struct LoopClosure {
+    int id = 0;
+    std::size_t from = 0, to = 0;
+    Pose2D from_pose, to_pose;  // the nodes' current (optimised) poses: a line for the view
+    Pose2D measured;
+    double score = 0.0;
+    ClosureKind kind = ClosureKind::Automatic;
+    bool enabled = true;
+};
+
 // A 2D mapper: takes scans (with the odometry pose at their stamp) and IMU readings, and
 // produces the robot map G. It maps on over the merged map M it is handed back.
 class Mapper {
@@ -41,6 +54,8 @@ public:
     // Pose correction by the operator: re-seeds the estimate at `pose` (map frame).
     virtual void resetPose(const Pose2D& pose) = 0;
     virtual MapperHealth health() const { return {}; }
+    // Loop closures to draw as lines between two poses (graph mappers; none for the others).
+    virtual std::vector<LoopClosure> loopClosures() const { return {}; }
 };
 
 }  // namespace augmap

@@ -8,11 +8,13 @@
 
 #include "eval/map_accuracy.h"
 #include "eval/trajectory_eval.h"
+#include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
 #include "sim/scenario.h"
 #include "slam/graph/correlative_matcher.h"
 #include "slam/graph/graph_mapper.h"
 #include "sources/simulator_source.h"
+#include "test_data.h"
 
 using namespace augmap;
 
@@ -430,6 +432,38 @@ private slots:
             r.ate, ate, before.f1, after.f1, before.precision, after.precision, before.recall,
             after.recall);
         QVERIFY(ate < 0.5 * r.ate);
+    }
+
+    void pipelineCarriesClosuresAndTheOperatorsCommands() {
+        // The engine API the app drives: closures published with every map, a hand closure by
+        // the scan's stamp, its undo; a mapper that is not a graph mapper refuses politely.
+        SourceSpec spec;
+        spec.location = augmap::test::sourcePath("resources/scenarios/lab.json");
+        spec.mapper = SourceSpec::MapperKind::Graph;
+        std::unique_ptr<MappingPipeline> p = makePipeline(spec);
+        std::optional<MapUpdate> last;
+        while (!p->finished())
+            if (auto u = p->step()) last = std::move(u);
+        QVERIFY(last);
+        QVERIFY(!last->closures.empty());  // the lab's loop closes
+        const MapUpdate end = p->publish();
+        const std::size_t before = end.closures.size();
+        const std::optional<int> id = p->addManualClosure(end.last_scan.stamp, end.pose);
+        QVERIFY(id);
+        MapUpdate after = p->publish();
+        QCOMPARE(after.closures.size(), before + 1);
+        QVERIFY(after.closures.back().kind == ClosureKind::Manual);
+        QVERIFY(p->setClosureEnabled(*id, false));
+        after = p->publish();
+        QVERIFY(!after.closures.back().enabled);
+        QVERIFY(!p->setClosureEnabled(*id + 1000, false));
+
+        spec.mapper = SourceSpec::MapperKind::Odometry;
+        std::unique_ptr<MappingPipeline> q = makePipeline(spec);
+        for (int i = 0; i < 50 && !q->finished(); ++i) q->step();
+        QVERIFY(!q->addManualClosure(q->stamp(), {}));
+        QVERIFY(!q->setClosureEnabled(1, false));
+        QVERIFY(q->publish().closures.empty());
     }
 
     void mapIsRenderedIncrementally() {

@@ -12,19 +12,6 @@
 
 namespace augmap {
 
-enum class ClosureKind { Automatic, Manual };
-
-// A loop closure of the graph: node `to` seen from the older node `from`.
-struct LoopClosure {
-    int id = 0;
-    std::size_t from = 0, to = 0;
-    Pose2D from_pose, to_pose;  // the nodes' current (optimised) poses: a line for the view
-    Pose2D measured;
-    double score = 0.0;
-    ClosureKind kind = ClosureKind::Automatic;
-    bool enabled = true;
-};
-
 // Counts of the loop search (diagnostics, benchmarks).
 struct GraphStats {
     int searches = 0;               // loop searches run
@@ -72,6 +59,7 @@ public:
     const std::vector<Point2>& nodePoints(std::size_t node) const { return m_scans.at(node).match; }
     // Every closure kept so far (disabled ones included, flagged), with current poses.
     std::vector<LoopClosure> closures() const;
+    std::vector<LoopClosure> loopClosures() const override { return closures(); }
     // Operator's closure: node `node` belongs at `world` (map frame). Tied to the nearest node
     // that is not one of its neighbours in the chain; with `refine` its scan is first matched
     // around `world` (0.5 m, 0.2 rad; kept only if it scores local_min_score, else the drop
