@@ -135,6 +135,25 @@ private slots:
         QCOMPARE(r.code, 2);
     }
 
+    void runWithTheGraphMapper() {
+        const QString out = path("lab-graph");
+        Result r = cli({"run", "--scenario", "lab", "--mapper", "graph", "--param",
+                        "loop_min_score=0.6", "--out", out, "--quiet"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QFile metrics(out + "/metrics.json");
+        QVERIFY(metrics.open(QIODevice::ReadOnly));
+        const auto m = nlohmann::json::parse(metrics.readAll().toStdString());
+        QCOMPARE(m.at("mapper").get<std::string>(), std::string("graph (pose graph)"));
+        // Parameters are checked against the graph mapper's own set.
+        r = cli({"run", "--scenario", "lab", "--mapper", "graph", "--param", "particles=3"});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("particles"));
+        r = cli({"run", "--scenario", "lab", "--mapper", "slam"});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("graph"));
+        QCOMPARE(cli({"params"}).code, 0);
+    }
+
     void runScenarioWritesMapServerFiles() {
         const QString out = path("lab");
         const Result r =
