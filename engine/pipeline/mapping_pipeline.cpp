@@ -6,6 +6,8 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "slam/graph/graph_mapper.h"
+
 namespace augmap {
 
 MappingPipeline::MappingPipeline(std::unique_ptr<SensorSource> source,
@@ -91,6 +93,23 @@ void MappingPipeline::resetPose(const Pose2D& p, std::optional<double> stamp) {
     m_mapper->resetPose(now);
 }
 
+std::optional<int> MappingPipeline::addManualClosure(double scan_stamp, const Pose2D& world) {
+    auto* g = dynamic_cast<GraphMapper*>(m_mapper.get());
+    if (!g) return std::nullopt;
+    const std::optional<std::size_t> node = g->nodeAt(scan_stamp);
+    if (!node) return std::nullopt;
+    std::optional<int> id = g->addManualClosure(*node, world);
+    if (id) m_maps_touched = true;
+    return id;
+}
+
+bool MappingPipeline::setClosureEnabled(int id, bool enabled) {
+    auto* g = dynamic_cast<GraphMapper*>(m_mapper.get());
+    if (!g || !g->setClosureEnabled(id, enabled)) return false;
+    m_maps_touched = true;
+    return true;
+}
+
 void MappingPipeline::resumeFrom(OccupancyGrid prior, std::vector<TimedPose> trajectory,
                                  double stamp) {
     if (m_scans > 0) throw std::logic_error("MappingPipeline::resumeFrom after the first scan");
@@ -156,6 +175,7 @@ MapUpdate MappingPipeline::publish() {
     u.scans_processed = m_scans;
     u.map_updates = ++m_publications;
     u.health = m_mapper->health();
+    u.closures = m_mapper->loopClosures();
     u.progress = m_source->progress();
     for (const std::shared_ptr<MapLink>& link : m_links) link->publishMaps(u);
     return u;

@@ -30,3 +30,4 @@ augmap_add_test(tst_edit_tools LABEL engine SOURCES tst_edit_tools.cpp LIBS augm
 augmap_add_test(tst_edit_script LABEL engine SOURCES tst_edit_script.cpp LIBS augmap_engine)
 augmap_add_test(tst_edit_dispatch LABEL engine SOURCES tst_edit_dispatch.cpp LIBS augmap_engine)
 augmap_add_test(tst_ros_messages LABEL engine SOURCES tst_ros_messages.cpp LIBS augmap_engine)
+augmap_add_test(tst_graph_mapper LABEL engine SOURCES tst_graph_mapper.cpp LIBS augmap_engine)
