@@ -42,7 +42,7 @@ int runMerge(int argc, char** argv) {
     }
     Merger merger;
     merger.setEdits(std::move(layer));
-    const MergeResult r = merger.merge(g.grid);
+    const MergeResult r = merger.merge(g.grid, false);
 
     GridMessage m = g, h = g;
     m.grid = r.m;
@@ -51,7 +51,7 @@ int runMerge(int argc, char** argv) {
     const PendingFile files[] = {{out_m, mj}, {out_h, hj}};
     writeFilesAtomic(files);
     std::fprintf(stderr, "merged %d x %d cells, %zu edited: wrote %s and %s\n", gi.width, gi.height,
-                 r.edited.size(), out_m.c_str(), out_h.c_str());
+                 r.edited_count, out_m.c_str(), out_h.c_str());
     return 0;
 }
 

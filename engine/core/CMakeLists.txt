@@ -1,4 +1,5 @@
 target_sources(augmap_engine PRIVATE
     pose2d.h
     sensor_types.h
+    input_error.h input_error.cpp
     process_stats.h process_stats.cpp)

@@ -14,14 +14,17 @@
 namespace augmap {
 
 EditScriptError::EditScriptError(std::string file, std::string field, const std::string& message)
-    : std::runtime_error((file.empty() ? std::string("edit script") : file) +
-                         (field.empty() ? std::string() : ": " + field) + ": " + message),
-      m_file(std::move(file)),
-      m_field(std::move(field)) {}
+    : InputError(file.empty() ? std::string("edit script") : std::move(file), message, 0,
+                 std::move(field)) {}
 
 namespace {
 
 using nlohmann::json;
+
+// Edit-script geometry beyond these is refused (tools clip to the map in any case).
+constexpr double kMaxScriptCoordinate = 1e6;     // metres from the frame's origin
+constexpr double kMaxScriptSize = 1e4;           // radius or width, metres
+constexpr std::size_t kMaxPolygonPoints = 1000;  // every cell is tested against every edge
 
 // Typed reads of one action's fields, with errors that name the file and the field.
 class Reader {
@@ -66,16 +69,30 @@ public:
     static bool readPoint(const json& v, WorldPoint& out) {
         if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) return false;
         out = {v[0].get<double>(), v[1].get<double>()};
-        return std::isfinite(out.x) && std::isfinite(out.y);
+        return std::isfinite(out.x) && std::isfinite(out.y) &&
+               std::abs(out.x) <= kMaxScriptCoordinate && std::abs(out.y) <= kMaxScriptCoordinate;
     }
     WorldPoint point(const std::string& key) const {
         WorldPoint p;
-        if (!readPoint(get(key), p)) fail(key, "expected [x, y] in metres");
+        if (!readPoint(get(key), p))
+            fail(key,
+                 "expected [x, y] in metres, each within +-" + limitText(kMaxScriptCoordinate));
         return p;
     }
+    // A size (radius, width) in metres: 0..kMaxScriptSize.
+    double size(const std::string& key) const {
+        const double v = number(key);
+        if (v < 0.0) fail(key, "must be >= 0");
+        if (v > kMaxScriptSize) fail(key, "must be at most " + limitText(kMaxScriptSize) + " m");
+        return v;
+    }
+    static std::string limitText(double v) { return std::to_string(static_cast<long long>(v)); }
     std::vector<WorldPoint> polygon(const std::string& key) const {
         const json& v = get(key);
         if (!v.is_array() || v.size() < 3) fail(key, "expected at least 3 points [[x, y], ...]");
+        if (v.size() > kMaxPolygonPoints)
+            fail(key, "has " + std::to_string(v.size()) + " points, more than " +
+                          std::to_string(kMaxPolygonPoints));
         std::vector<WorldPoint> out(v.size());
         for (std::size_t i = 0; i < v.size(); ++i)
             if (!readPoint(v[i], out[i])) fail(key + "/" + std::to_string(i), "expected [x, y]");
@@ -126,6 +143,8 @@ void readRegion(const Reader& r, EditAction& a) {
         a.region = EditAction::Region::Disc;
         a.at = r.point("at");
         a.radius = r.positive("radius");
+        if (a.radius > kMaxScriptSize)
+            r.fail("radius", "must be at most " + Reader::limitText(kMaxScriptSize) + " m");
     } else {
         a.region = EditAction::Region::Rect;
         a.points = {r.point("min"), r.point("max")};
@@ -144,8 +163,7 @@ EditAction parseAction(const json& v, const std::string& file, std::size_t index
     switch (a.tool) {
         case EditTool::Line:
             a.points = {r.point("from"), r.point("to")};
-            a.width = r.number("width", 0.0);
-            if (a.width < 0.0) r.fail("width", "must be >= 0");
+            a.width = r.has("width") ? r.size("width") : 0.0;
             a.value = r.value("value", true);
             break;
         case EditTool::Rect:
@@ -155,8 +173,7 @@ EditAction parseAction(const json& v, const std::string& file, std::size_t index
             break;
         case EditTool::Brush:
             a.at = r.point("at");
-            a.radius = r.number("radius");
-            if (a.radius < 0.0) r.fail("radius", "must be >= 0");
+            a.radius = r.size("radius");
             a.value = r.value("value", true);
             break;
         case EditTool::Erase:
@@ -179,8 +196,10 @@ EditAction parseAction(const json& v, const std::string& file, std::size_t index
             a.pose = {p[0].get<double>(), p[1].get<double>(),
                       normalizeAngle(p[2].get<double>() * std::numbers::pi / 180.0)};
             if (!std::isfinite(a.pose.x) || !std::isfinite(a.pose.y) ||
-                !std::isfinite(a.pose.theta))
-                r.fail("pose", "expected finite numbers");
+                !std::isfinite(a.pose.theta) || std::abs(a.pose.x) > kMaxScriptCoordinate ||
+                std::abs(a.pose.y) > kMaxScriptCoordinate)
+                r.fail("pose", "expected finite numbers, x and y within +-" +
+                                   Reader::limitText(kMaxScriptCoordinate) + " m");
             break;
         }
     }
@@ -256,7 +275,7 @@ EditScript loadEditScript(const std::string& path) {
     json doc;
     try {
         doc = json::parse(text.str());
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // syntax errors and numbers out of range (1e400)
         throw EditScriptError(path, "", std::string("not valid JSON: ") + e.what());
     }
     return parseEditScript(doc, path);

@@ -8,6 +8,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "core/input_error.h"
 #include "core/pose2d.h"
 #include "edit/edit_tools.h"
 
@@ -16,16 +17,10 @@ namespace augmap {
 class MappingPipeline;
 
 // A malformed or missing edit script: names the file, the action and the field at fault.
-class EditScriptError : public std::runtime_error {
+class EditScriptError : public InputError {
 public:
     // `field` is a JSON pointer such as "/actions/2/to" (empty for the whole file).
     EditScriptError(std::string file, std::string field, const std::string& message);
-    const std::string& file() const { return m_file; }
-    const std::string& field() const { return m_field; }
-
-private:
-    std::string m_file;
-    std::string m_field;
 };
 
 // Edit scripts: operator actions for headless runs (JSON; metres, seconds, degrees):

@@ -42,10 +42,58 @@ void checkValue(int value) {
 
 // Range of cell columns whose centres lie in [lo, hi] (lo <= hi) on one axis.
 std::pair<int, int> centreRange(double lo, double hi, double origin, double res) {
-    int a = static_cast<int>(std::ceil((lo - origin) / res - 0.5));
-    int b = static_cast<int>(std::floor((hi - origin) / res - 0.5));
-    if (a > b) a = b = static_cast<int>(std::floor((0.5 * (lo + hi) - origin) / res));
+    int a = saturatingInt(std::ceil((lo - origin) / res - 0.5));
+    int b = saturatingInt(std::floor((hi - origin) / res - 0.5));
+    if (a > b) a = b = saturatingInt(std::floor((0.5 * (lo + hi) - origin) / res));
     return {a, b};
+}
+
+// The cells a tool may touch: the grid and kEditMargin around it (where the map may grow), as an
+// inclusive cell range per axis. Shapes are clipped to it, so that a rectangle of +-2000 m lists
+// the map's cells, not 6 billion.
+struct ToolBounds {
+    int x0, y0, x1, y1;
+    bool contains(CellIndex c) const { return c.x >= x0 && c.x <= x1 && c.y >= y0 && c.y <= y1; }
+};
+
+ToolBounds toolBounds(const GridInfo& info) {
+    const int m = saturatingInt(std::ceil(kEditMargin / info.resolution));
+    const auto grow = [](int v, int by) {
+        return saturatingInt(static_cast<double>(v) + static_cast<double>(by));
+    };
+    return {-m, -m, grow(info.width - 1, m), grow(info.height - 1, m)};
+}
+
+// The part of the inclusive range [a, b] inside [lo, hi]; false when none.
+bool clipRange(std::pair<int, int>& r, int lo, int hi) {
+    r.first = std::max(r.first, lo);
+    r.second = std::min(r.second, hi);
+    return r.first <= r.second;
+}
+
+// Clips the segment a-b to the world rectangle [x0, x1] x [y0, y1] (Liang-Barsky); false when
+// it misses the rectangle.
+bool clipSegment(WorldPoint& a, WorldPoint& b, double x0, double y0, double x1, double y1) {
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    double t0 = 0.0, t1 = 1.0;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {a.x - x0, x1 - a.x, a.y - y0, y1 - a.y};
+    for (int i = 0; i < 4; ++i) {
+        if (p[i] == 0.0) {
+            if (q[i] < 0.0) return false;
+            continue;
+        }
+        const double t = q[i] / p[i];
+        if (p[i] < 0.0)
+            t0 = std::max(t0, t);
+        else
+            t1 = std::min(t1, t);
+        if (t0 > t1) return false;
+    }
+    const WorldPoint a0 = a;
+    a = {a0.x + t0 * dx, a0.y + t0 * dy};
+    b = {a0.x + t1 * dx, a0.y + t1 * dy};
+    return true;
 }
 
 // Distance from p to the segment a-b across it, or infinity beyond its ends (flat caps).
@@ -94,10 +142,15 @@ std::vector<EditChange> tileChanges(GridView robot, WorldPoint at, const EditLay
 
 std::vector<CellIndex> cellsInDisc(const GridInfo& info, WorldPoint center, double radius) {
     CellSet out;
-    out.add(info.worldToCell(center.x, center.y));
+    const ToolBounds box = toolBounds(info);
+    const CellIndex at = info.worldToCell(center.x, center.y);
+    if (box.contains(at)) out.add(at);
     const double r = std::max(0.0, radius);
-    const auto [x0, x1] = centreRange(center.x - r, center.x + r, info.origin_x, info.resolution);
-    const auto [y0, y1] = centreRange(center.y - r, center.y + r, info.origin_y, info.resolution);
+    auto xs = centreRange(center.x - r, center.x + r, info.origin_x, info.resolution);
+    auto ys = centreRange(center.y - r, center.y + r, info.origin_y, info.resolution);
+    if (!clipRange(xs, box.x0, box.x1) || !clipRange(ys, box.y0, box.y1)) return out.take();
+    const auto [x0, x1] = xs;
+    const auto [y0, y1] = ys;
     for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x)
             if (std::hypot(info.cellCenterX(x) - center.x, info.cellCenterY(y) - center.y) <= r)
@@ -107,17 +160,29 @@ std::vector<CellIndex> cellsInDisc(const GridInfo& info, WorldPoint center, doub
 
 std::vector<CellIndex> cellsOnLine(const GridInfo& info, WorldPoint a, WorldPoint b, double width) {
     CellSet out;
-    const CellIndex ca = info.worldToCell(a.x, a.y);
-    const CellIndex cb = info.worldToCell(b.x, b.y);
-    std::vector<CellIndex> ray;
-    traceRay(ca, cb, ray);
-    for (const CellIndex& c : ray) out.add(c);
-    out.add(cb);
+    const ToolBounds box = toolBounds(info);
     const double h = std::max(0.0, width) / 2.0;
-    const auto [x0, x1] =
+    // The raster only over the part of the segment near the tool bounds (a cell beyond them
+    // is never listed, so the raster's length is bounded by the map's).
+    const double res = info.resolution;
+    WorldPoint ra = a, rb = b;
+    if (clipSegment(ra, rb, info.origin_x + (box.x0 - 1) * res, info.origin_y + (box.y0 - 1) * res,
+                    info.origin_x + (box.x1 + 2.0) * res, info.origin_y + (box.y1 + 2.0) * res)) {
+        const CellIndex ca = info.worldToCell(ra.x, ra.y);
+        const CellIndex cb = info.worldToCell(rb.x, rb.y);
+        std::vector<CellIndex> ray;
+        traceRay(ca, cb, ray);
+        for (const CellIndex& c : ray)
+            if (box.contains(c)) out.add(c);
+        if (box.contains(cb)) out.add(cb);
+    }
+    auto xs =
         centreRange(std::min(a.x, b.x) - h, std::max(a.x, b.x) + h, info.origin_x, info.resolution);
-    const auto [y0, y1] =
+    auto ys =
         centreRange(std::min(a.y, b.y) - h, std::max(a.y, b.y) + h, info.origin_y, info.resolution);
+    if (!clipRange(xs, box.x0, box.x1) || !clipRange(ys, box.y0, box.y1)) return out.take();
+    const auto [x0, x1] = xs;
+    const auto [y0, y1] = ys;
     for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x)
             if (acrossDistance(info.cellCenterX(x), info.cellCenterY(y), a, b) <= h)
@@ -127,21 +192,32 @@ std::vector<CellIndex> cellsOnLine(const GridInfo& info, WorldPoint a, WorldPoin
 
 std::vector<CellIndex> cellsInRect(const GridInfo& info, WorldPoint corner0, WorldPoint corner1,
                                    bool filled) {
+    // The whole rectangle decides where its border is; only its part inside the tool bounds is
+    // listed (an outline's sides are walked, not its area).
     const auto [x0, x1] =
         centreRange(std::min(corner0.x, corner1.x), std::max(corner0.x, corner1.x), info.origin_x,
                     info.resolution);
     const auto [y0, y1] =
         centreRange(std::min(corner0.y, corner1.y), std::max(corner0.y, corner1.y), info.origin_y,
                     info.resolution);
+    const ToolBounds box = toolBounds(info);
+    std::pair<int, int> xs{x0, x1}, ys{y0, y1};
     std::vector<CellIndex> out;
-    for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x)
-            if (filled || x == x0 || x == x1 || y == y0 || y == y1) out.push_back({x, y});
+    if (!clipRange(xs, box.x0, box.x1) || !clipRange(ys, box.y0, box.y1)) return out;
+    for (int y = ys.first; y <= ys.second; ++y) {
+        if (filled || y == y0 || y == y1) {
+            for (int x = xs.first; x <= xs.second; ++x) out.push_back({x, y});
+            continue;
+        }
+        if (x0 >= xs.first) out.push_back({x0, y});
+        if (x1 <= xs.second && x1 != x0) out.push_back({x1, y});
+    }
     return out;
 }
 
 std::vector<CellIndex> cellsInPolygon(const GridInfo& info, std::span<const WorldPoint> polygon) {
     CellSet out;
+    const ToolBounds box = toolBounds(info);
     if (polygon.size() >= 3) {
         double lx = polygon[0].x, hx = lx, ly = polygon[0].y, hy = ly;
         for (const WorldPoint& p : polygon) {
@@ -150,18 +226,20 @@ std::vector<CellIndex> cellsInPolygon(const GridInfo& info, std::span<const Worl
             ly = std::min(ly, p.y);
             hy = std::max(hy, p.y);
         }
-        const auto [x0, x1] = centreRange(lx, hx, info.origin_x, info.resolution);
-        const auto [y0, y1] = centreRange(ly, hy, info.origin_y, info.resolution);
-        for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x)
-                if (insidePolygon(info.cellCenterX(x), info.cellCenterY(y), polygon))
-                    out.add({x, y});
+        auto xs = centreRange(lx, hx, info.origin_x, info.resolution);
+        auto ys = centreRange(ly, hy, info.origin_y, info.resolution);
+        if (clipRange(xs, box.x0, box.x1) && clipRange(ys, box.y0, box.y1))
+            for (int y = ys.first; y <= ys.second; ++y)
+                for (int x = xs.first; x <= xs.second; ++x)
+                    if (insidePolygon(info.cellCenterX(x), info.cellCenterY(y), polygon))
+                        out.add({x, y});
     }
     std::vector<CellIndex> cells = out.take();
     if (cells.empty())  // smaller than a cell: the cells holding its vertices
         for (const WorldPoint& p : polygon) {
             const CellIndex c = info.worldToCell(p.x, p.y);
-            if (std::find(cells.begin(), cells.end(), c) == cells.end()) cells.push_back(c);
+            if (box.contains(c) && std::find(cells.begin(), cells.end(), c) == cells.end())
+                cells.push_back(c);
         }
     return cells;
 }

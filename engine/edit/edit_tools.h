@@ -21,8 +21,15 @@ struct WorldPoint {
 // outside the grid. Every tool returns only real changes: one per cell, none that would leave
 // `current` (the edit layer now) as it is. Throws EditError for an edit value other than
 // 0 / 100 / -100 or a layer whose resolution differs from the grid's.
+// Every shape is clipped to the grid and kEditMargin around it (where the map may still grow):
+// no cell farther out is listed, so the work and memory of a tool are bounded by the map's size
+// whatever the shape's.
 
-// Grid cells whose centre lies within `radius` of `center`, and always the cell holding it.
+// Metres around the grid in which tools still place edits.
+inline constexpr double kEditMargin = 20.0;
+
+// Grid cells whose centre lies within `radius` of `center`, and always the cell holding it
+// (within the tool bounds).
 std::vector<CellIndex> cellsInDisc(const GridInfo& info, WorldPoint center, double radius);
 // Cells whose centre lies within width / 2 of the segment a-b (flat ends: nothing beyond a or
 // b), and always its 8-connected raster from a's cell to b's cell (both included), so a thin

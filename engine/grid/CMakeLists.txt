@@ -1,5 +1,6 @@
 target_sources(augmap_engine PRIVATE
     grid_info.h grid_info.cpp
+    map_limits.h
     dirty_tiles.h dirty_tiles.cpp
     occupancy_grid.h occupancy_grid.cpp
     tiled_grid.h tiled_grid.cpp

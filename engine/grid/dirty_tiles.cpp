@@ -1,15 +1,29 @@
 #include "grid/dirty_tiles.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
 
 namespace augmap {
+
+namespace {
+// Tiles needed for `cells` cells, after checking the arguments (64-bit: no overflow).
+int tilesFor(int cells, int tile_size) {
+    if (tile_size <= 0) throw std::invalid_argument("DirtyTiles: tile size must be positive");
+    if (cells < 0 || cells > kMaxGridSide)
+        throw std::invalid_argument("DirtyTiles: grid side " + std::to_string(cells) +
+                                    " is outside 0.." + std::to_string(kMaxGridSide));
+    return static_cast<int>((static_cast<std::int64_t>(cells) + tile_size - 1) / tile_size);
+}
+}  // namespace
 
 DirtyTiles::DirtyTiles(int width, int height, int tile_size)
     : m_w(width),
       m_h(height),
       m_tile(tile_size),
-      m_tx((width + tile_size - 1) / tile_size),
-      m_ty((height + tile_size - 1) / tile_size),
+      m_tx(tilesFor(width, tile_size)),
+      m_ty(tilesFor(height, tile_size)),
       m_bits(static_cast<std::size_t>(m_tx) * m_ty, false) {}
 
 void DirtyTiles::markCell(CellIndex c) {

@@ -10,7 +10,8 @@ namespace augmap {
 class DirtyTiles {
 public:
     DirtyTiles() = default;
-    // An empty set for a grid of width x height cells.
+    // An empty set for a grid of width x height cells. Throws std::invalid_argument for a side
+    // outside 0..kMaxGridSide (even when the other is 0) or a tile size below 1.
     DirtyTiles(int width, int height, int tile_size);
 
     int tileSize() const { return m_tile; }

@@ -1,6 +1,7 @@
 #include "grid/grid_info.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace augmap {
 
@@ -14,6 +15,22 @@ CellRect CellRect::intersected(const CellRect& o) const {
     CellRect r{std::max(x0, o.x0), std::max(y0, o.y0), std::min(x1, o.x1), std::min(y1, o.y1)};
     if (r.empty()) return {};
     return r;
+}
+
+std::string GridInfo::geometryError() const {
+    if (!std::isfinite(resolution) || resolution < kMinResolution || resolution > kMaxResolution)
+        return "resolution " + std::to_string(resolution) + " is outside " +
+               std::to_string(kMinResolution) + ".." + std::to_string(kMaxResolution) + " m";
+    if (width < 0 || height < 0 || width > kMaxGridSide || height > kMaxGridSide)
+        return "size " + std::to_string(width) + " x " + std::to_string(height) +
+               " is outside 0.." + std::to_string(kMaxGridSide) + " per side";
+    if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) return "origin is not finite";
+    const double cx = origin_x / resolution, cy = origin_y / resolution;
+    if (std::abs(cx) + width > kMaxWorldCells || std::abs(cy) + height > kMaxWorldCells)
+        return "origin (" + std::to_string(origin_x) + ", " + std::to_string(origin_y) +
+               ") is more than " + std::to_string(static_cast<long long>(kMaxWorldCells)) +
+               " cells from the world origin at resolution " + std::to_string(resolution);
+    return {};
 }
 
 bool GridInfo::sameGeometry(const GridInfo& o) const {

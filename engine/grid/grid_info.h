@@ -4,8 +4,36 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
+#include <string>
 
 namespace augmap {
+
+// The largest width or height of any grid, even an empty one (a 0 x 2147483647 grid is refused).
+inline constexpr int kMaxGridSide = 1 << 24;
+// World-lattice cell indices (world coordinate / resolution) a grid may reach: every cell of a
+// valid grid, and its origin, lie within +-kMaxWorldCells of the world origin, so that cell
+// arithmetic never leaves int.
+inline constexpr double kMaxWorldCells = 1 << 30;
+// Resolutions a grid may have, metres per cell.
+inline constexpr double kMinResolution = 1e-6;
+inline constexpr double kMaxResolution = 1e6;
+
+// The int nearest to v within int's range (NaN gives INT_MIN, outside every grid): a double ->
+// int cast without undefined behaviour for values out of range.
+inline int saturatingInt(double v) {
+    if (!(v == v)) return std::numeric_limits<int>::min();
+    if (v <= -2147483648.0) return std::numeric_limits<int>::min();
+    if (v >= 2147483647.0) return std::numeric_limits<int>::max();
+    return static_cast<int>(v);
+}
+// The same for std::int64_t.
+inline std::int64_t saturatingInt64(double v) {
+    if (!(v == v)) return std::numeric_limits<std::int64_t>::min();
+    if (v <= -9.2e18) return std::numeric_limits<std::int64_t>::min();
+    if (v >= 9.2e18) return std::numeric_limits<std::int64_t>::max();
+    return static_cast<std::int64_t>(v);
+}
 
 // A cell index in one grid: x is the column (east), y is the row (north). Row 0 is the bottom.
 struct CellIndex {
@@ -58,18 +86,19 @@ struct GridInfo {
     CellIndex cellAt(std::size_t index) const {
         return {static_cast<int>(index % width), static_cast<int>(index / width)};
     }
-    // The cell holding world point (x, y); may lie outside the grid.
+    // The cell holding world point (x, y); may lie outside the grid. Points beyond int's range
+    // of cells (or NaN) give a saturated index, which no grid contains.
     CellIndex worldToCell(double x, double y) const {
-        return {static_cast<int>(std::floor((x - origin_x) / resolution)),
-                static_cast<int>(std::floor((y - origin_y) / resolution))};
+        return {saturatingInt(std::floor((x - origin_x) / resolution)),
+                saturatingInt(std::floor((y - origin_y) / resolution))};
     }
     // World coordinates of a cell's centre.
     double cellCenterX(int cx) const { return origin_x + (cx + 0.5) * resolution; }
     double cellCenterY(int cy) const { return origin_y + (cy + 0.5) * resolution; }
     // The world-lattice cell that this grid cell's centre falls in.
     WorldCell toWorldCell(CellIndex c) const {
-        return {static_cast<std::int64_t>(std::floor(cellCenterX(c.x) / resolution)),
-                static_cast<std::int64_t>(std::floor(cellCenterY(c.y) / resolution))};
+        return {saturatingInt64(std::floor(cellCenterX(c.x) / resolution)),
+                saturatingInt64(std::floor(cellCenterY(c.y) / resolution))};
     }
     // The grid cell whose centre lies in world-lattice cell w (may be outside the grid).
     CellIndex fromWorldCell(const WorldCell& w) const {
@@ -79,6 +108,10 @@ struct GridInfo {
     CellRect bounds() const { return {0, 0, width, height}; }
     double maxX() const { return origin_x + width * resolution; }
     double maxY() const { return origin_y + height * resolution; }
+    // Why this geometry is unusable ("" when it is fine): a resolution outside
+    // kMinResolution..kMaxResolution or not finite, a negative side or one above kMaxGridSide, a
+    // non-finite origin, or cells beyond +-kMaxWorldCells of the world origin.
+    std::string geometryError() const;
     // Same resolution, origin and size (origin compared to a millionth of a cell).
     bool sameGeometry(const GridInfo& o) const;
 };

@@ -7,10 +7,15 @@
 
 namespace augmap {
 
+namespace {
+void checkGeometry(const GridInfo& info) {
+    const std::string error = info.geometryError();
+    if (!error.empty()) throw std::invalid_argument("OccupancyGrid: " + error);
+}
+}  // namespace
+
 OccupancyGrid::OccupancyGrid(const GridInfo& info, std::int8_t fill, int tile_size)
-    : m_info(info), m_dirty(info.width, info.height, tile_size) {
-    if (info.width < 0 || info.height < 0 || !(info.resolution > 0.0))
-        throw std::invalid_argument("OccupancyGrid: bad geometry");
+    : m_info(info), m_dirty((checkGeometry(info), info.width), info.height, tile_size) {
     m_data.assign(info.cellCount(), fill);
     m_dirty.markAll();
 }

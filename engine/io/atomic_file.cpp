@@ -1,11 +1,15 @@
 #include "io/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <random>
 #include <set>
@@ -53,15 +57,48 @@ void syncFolder(const fs::path& folder) {
     ::close(fd);
 }
 
-// A temporary file beside its target; removed on destruction unless released.
+// Whether `name` is one of our temporaries for `target`: ".<target>.tmp-" and 20 hex digits.
+bool isOurTemp(const std::string& name, const std::string& target) {
+    const std::string prefix = "." + target + ".tmp-";
+    if (name.size() != prefix.size() + 20 || name.compare(0, prefix.size(), prefix) != 0)
+        return false;
+    return std::all_of(name.begin() + static_cast<std::ptrdiff_t>(prefix.size()), name.end(),
+                       [](unsigned char c) { return std::isxdigit(c) != 0; });
+}
+
+// Removes temporaries of `target` left by a writer that was killed (kill -9, power loss): ours
+// by name, older than a minute, and not locked (a live writer holds a lock on its temporary).
+void removeStaleTemps(const fs::path& target) {
+    std::error_code ec;
+    const std::string name = target.filename().string();
+    const auto now = fs::file_time_type::clock::now();
+    for (fs::directory_iterator it(folderOf(target), ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string entry = it->path().filename().string();
+        if (!isOurTemp(entry, name)) continue;
+        std::error_code tec;
+        const auto mtime = fs::last_write_time(it->path(), tec);
+        if (tec || now - mtime < std::chrono::minutes(1)) continue;
+        const int fd = ::open(it->path().c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+        if (fd < 0) continue;
+        if (::flock(fd, LOCK_EX | LOCK_NB) == 0) ::unlink(it->path().c_str());
+        ::close(fd);
+    }
+}
+
+// A temporary file beside its target; removed on destruction unless released. It is locked
+// (flock) while open, so that removeStaleTemps() of another writer leaves it alone.
 class TempFile {
 public:
     explicit TempFile(fs::path target) : m_target(std::move(target)) {
         checkTarget(m_target);
+        removeStaleTemps(m_target);
         for (int attempt = 0; attempt < 100; ++attempt) {
             m_temp = siblingName(m_target, "tmp");
             m_fd = ::open(m_temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-            if (m_fd >= 0) return;
+            if (m_fd >= 0) {
+                ::flock(m_fd, LOCK_EX);
+                return;
+            }
             if (errno != EEXIST) {
                 const int err = errno;
                 m_temp.clear();
@@ -210,7 +247,8 @@ void writeFilesAtomic(std::span<const PendingFile> files) {
 }
 
 std::string readFileBytes(const fs::path& path, std::size_t max_bytes) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK: opening a FIFO must not wait for a writer (it is refused just below).
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0) throw IoError::fromErrno(path, "cannot open", errno);
     struct Closer {
         int fd;
@@ -219,11 +257,13 @@ std::string readFileBytes(const fs::path& path, std::size_t max_bytes) {
     struct stat st {};
     if (::fstat(fd, &st) != 0) throw IoError::fromErrno(path, "cannot inspect", errno);
     if (S_ISDIR(st.st_mode)) throw IoError(path, "is a folder, not a file");
-    if (S_ISREG(st.st_mode) && static_cast<std::uint64_t>(st.st_size) > max_bytes)
+    // /dev/zero, a FIFO, a socket: no size to check up front, and possibly endless.
+    if (!S_ISREG(st.st_mode)) throw IoError(path, "is not a regular file");
+    if (static_cast<std::uint64_t>(st.st_size) > max_bytes)
         throw IoError(path, "file is too large (" + std::to_string(st.st_size) +
                                 " bytes, the limit is " + std::to_string(max_bytes) + ")");
     std::string out;
-    if (S_ISREG(st.st_mode)) out.reserve(static_cast<std::size_t>(st.st_size));
+    out.reserve(static_cast<std::size_t>(st.st_size));
     char buf[1 << 16];
     for (;;) {
         const ssize_t n = ::read(fd, buf, sizeof buf);

@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -107,6 +108,19 @@ bool parseRecord(std::string_view payload, JournalRecord& rec, std::string& erro
 
 // Cuts a failed append off again. If even that fails, the partial line has no newline or a bad
 // checksum and replay() leaves it out.
+// Whether `text` (a file without a complete line) is the start of a journal header as
+// headerLine() writes it: up to 8 hex digits of CRC, a space, then the start of the JSON.
+bool isTornHeader(std::string_view text) {
+    std::size_t i = 0;
+    while (i < text.size() && i < 8 && std::isxdigit(static_cast<unsigned char>(text[i]))) ++i;
+    if (i == text.size()) return true;
+    if (text[i] != ' ') return false;
+    const std::string_view rest = text.substr(i + 1);
+    const std::string start = std::string("{\"") + kHeaderKey + "\"";
+    const std::size_t n = std::min(rest.size(), start.size());
+    return rest.substr(0, n) == std::string_view(start).substr(0, n);
+}
+
 bool cutBack(int fd, std::uint64_t size) {
     return ::ftruncate(fd, static_cast<off_t>(size)) == 0;
 }
@@ -182,7 +196,13 @@ EditJournal::EditJournal(const fs::path& path, double resolution)
         throw std::invalid_argument("EditJournal: resolution must be positive");
     std::error_code ec;
     const bool exists = fs::exists(path, ec);
-    if (exists) m_recovered = replay(path);
+    if (exists) {
+        m_recovered = replay(path);
+        // No complete line: a crash while the header was written, or some other file that
+        // happens to hold no newline. Only the former is started afresh.
+        if (m_recovered.valid_bytes == 0 && !isTornHeader(readFileBytes(path, 4096)))
+            throw IoError(path, "is not an augmap edit journal (it would be replaced)", 1);
+    }
     if (!exists || m_recovered.valid_bytes == 0) {
         // New, or only a torn header from a crash at creation: start afresh.
         m_recovered = JournalReplay{};

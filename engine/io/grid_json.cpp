@@ -202,6 +202,7 @@ GridMessage buildMessage(GridSax& sax, const fs::path& source) {
     if (position.contains("z")) msg.origin_z = jf::number(position.at("z"), pw / "z");
     if (origin.contains("orientation"))
         msg.yaw = readYaw(origin.at("orientation"), ow / "orientation");
+    jf::geometry(g, iw);
 
     if (!sax.has_data) {
         if (root.contains("data"))

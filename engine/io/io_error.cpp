@@ -5,24 +5,9 @@
 
 namespace augmap {
 
-namespace {
-std::string formatMessage(const std::filesystem::path& file, const std::string& detail, int line) {
-    std::string out = file.string();
-    if (line > 0) {
-        out += ':';
-        out += std::to_string(line);
-    }
-    out += ": ";
-    out += detail;
-    return out;
-}
-}  // namespace
-
-IoError::IoError(std::filesystem::path file, std::string detail, int line)
-    : std::runtime_error(formatMessage(file, detail, line)),
-      m_file(std::move(file)),
-      m_detail(std::move(detail)),
-      m_line(line) {}
+IoError::IoError(std::filesystem::path file, std::string detail, int line, std::string field)
+    : InputError(file.string(), std::move(detail), line, std::move(field)),
+      m_file(std::move(file)) {}
 
 IoError IoError::fromErrno(std::filesystem::path file, const std::string& detail, int err) {
     return IoError(std::move(file), detail + ": " + std::strerror(err));

@@ -23,7 +23,7 @@ std::string Where::name() const {
 }
 
 void fail(const Where& where, const std::string& problem) {
-    throw IoError(where.source, where.name() + " " + problem);
+    throw IoError(where.source, where.name() + " " + problem, 0, where.path);
 }
 
 const json& object(const json& v, const Where& where) {
@@ -83,10 +83,8 @@ double positive(const json& v, const Where& where) {
 }
 
 void gridSize(const json& obj, const Where& where, int& width, int& height) {
-    const std::int64_t w =
-        integer(member(obj, where, "width"), where / "width", 0, std::numeric_limits<int>::max());
-    const std::int64_t h =
-        integer(member(obj, where, "height"), where / "height", 0, std::numeric_limits<int>::max());
+    const std::int64_t w = integer(member(obj, where, "width"), where / "width", 0, kMaxGridSide);
+    const std::int64_t h = integer(member(obj, where, "height"), where / "height", 0, kMaxGridSide);
     // Both are below 2^31, so the product cannot overflow 64 bits.
     const auto cells = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
     if (cells > kMaxIoCells)
@@ -95,6 +93,11 @@ void gridSize(const json& obj, const Where& where, int& width, int& height) {
                         std::to_string(kMaxIoCells));
     width = static_cast<int>(w);
     height = static_cast<int>(h);
+}
+
+void geometry(const GridInfo& g, const Where& where) {
+    const std::string error = g.geometryError();
+    if (!error.empty()) fail(where, error);
 }
 
 const std::string& string(const json& v, const Where& where) {
@@ -132,6 +135,10 @@ json parse(std::string_view text, const std::filesystem::path& source) {
         return json::parse(text.begin(), text.end());
     } catch (const json::parse_error& e) {
         failParse(text, source, e.byte, e.what());
+    } catch (const json::exception& e) {
+        // out_of_range (a number such as 1e400 that no double holds) and anything else nlohmann
+        // throws while parsing: still an error naming the file.
+        throw IoError(source, std::string("invalid JSON: ") + e.what());
     }
 }
 

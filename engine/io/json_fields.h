@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grid/grid_info.h"
+
 namespace augmap::json_fields {
 
 // Where a JSON value came from, for error messages: the source and the dotted path inside it.
@@ -39,14 +41,18 @@ double number(const nlohmann::json& v, const Where& where);
 std::int64_t integer(const nlohmann::json& v, const Where& where, std::int64_t lo, std::int64_t hi);
 // A positive finite number (e.g. a resolution).
 double positive(const nlohmann::json& v, const Where& where);
-// Members "width" and "height" of obj: whole numbers 0..INT_MAX whose product is at most
-// kMaxIoCells (checked without overflow). Sets width and height.
+// Members "width" and "height" of obj: whole numbers 0..kMaxGridSide (even when the other is
+// 0) whose product is at most kMaxIoCells (checked without overflow). Sets width and height.
 void gridSize(const nlohmann::json& obj, const Where& where, int& width, int& height);
+// Throws "<where> <GridInfo::geometryError()>" for a geometry no grid may have (a resolution of
+// 1e-300, an origin of 1e300, ...).
+void geometry(const GridInfo& g, const Where& where);
 // A string.
 const std::string& string(const nlohmann::json& v, const Where& where);
 
 // Parses text; a syntax error throws IoError with the byte offset, line and column of
-// nlohmann's report (line set on the IoError).
+// nlohmann's report (line set on the IoError); any other nlohmann exception (out_of_range for
+// 1e400, ...) an IoError naming the source. Nothing nlohmann throws escapes.
 nlohmann::json parse(std::string_view text, const std::filesystem::path& source);
 // Throws IoError for nlohmann's parse_error at byte `position` of text.
 [[noreturn]] void failParse(std::string_view text, const std::filesystem::path& source,

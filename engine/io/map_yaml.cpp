@@ -25,7 +25,11 @@ using Severity = MapIssue::Severity;
 namespace {
 
 constexpr std::size_t kMaxYamlBytes = 1 << 20;
-constexpr std::size_t kMaxImageBytes = std::size_t{1} << 31;
+// A 16-bit 10000 x 10000 PGM is 200 MB; a larger file is refused before it is read.
+constexpr std::size_t kMaxImageBytes = std::size_t{256} << 20;
+// What a decoded image may occupy (pixels x channels x bytes per channel), judged from the
+// header before OpenCV allocates it: a 10000 x 10000 RGB image fits, an RGBA 16-bit one not.
+constexpr std::uint64_t kMaxDecodedImageBytes = std::uint64_t{400} << 20;
 constexpr int kFreePixel = 254;
 constexpr int kOccupiedPixel = 0;
 constexpr int kUnknownPixel = 205;
@@ -89,19 +93,45 @@ int lineOf(const YAML::Node& n) {
 
 // --- Image header sniffing: refuse huge images before decoding them. ---
 
-std::optional<std::pair<std::uint64_t, std::uint64_t>> pngSize(std::string_view b) {
+// An image's size from its header, and the most bytes per pixel it can decode to.
+struct ImageHeader {
+    std::uint64_t width = 0, height = 0;
+    std::uint64_t bytes_per_pixel = 1;
+};
+
+std::optional<ImageHeader> pngSize(std::string_view b) {
     static constexpr unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    if (b.size() < 24 || std::memcmp(b.data(), sig, 8) != 0 || b.substr(12, 4) != "IHDR")
+    if (b.size() < 26 || std::memcmp(b.data(), sig, 8) != 0 || b.substr(12, 4) != "IHDR")
         return std::nullopt;
     const auto be32 = [&](std::size_t o) {
         std::uint64_t v = 0;
         for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(b[o + i]);
         return v;
     };
-    return std::pair{be32(16), be32(20)};
+    const auto depth = static_cast<unsigned char>(b[24]);
+    const auto colour = static_cast<unsigned char>(b[25]);
+    // Grey 1, grey+alpha 2, RGB and palette 3 (OpenCV expands palettes), RGBA 4 channels.
+    const std::uint64_t channels = colour == 0 ? 1 : colour == 4 ? 2 : colour == 6 ? 4 : 3;
+    return ImageHeader{be32(16), be32(20), channels * (depth > 8 ? 2 : 1)};
 }
 
-std::optional<std::pair<std::uint64_t, std::uint64_t>> pnmSize(std::string_view b) {
+// Windows BMP: BITMAPINFOHEADER (or a later one) width and height at bytes 18 and 22 (the height
+// may be negative: top-down rows); OpenCV decodes to at most 4 channels of 8 bits.
+std::optional<ImageHeader> bmpSize(std::string_view b) {
+    if (b.size() < 26 || b[0] != 'B' || b[1] != 'M') return std::nullopt;
+    const auto le32 = [&](std::size_t o) {
+        std::uint32_t v = 0;
+        for (std::size_t i = 4; i-- > 0;) v = (v << 8) | static_cast<unsigned char>(b[o + i]);
+        return static_cast<std::int32_t>(v);
+    };
+    const auto magnitude = [](std::int32_t v) {
+        return v < 0 ? static_cast<std::uint64_t>(-static_cast<std::int64_t>(v))
+                     : static_cast<std::uint64_t>(v);
+    };
+    return ImageHeader{magnitude(le32(18)), magnitude(le32(22)), 4};
+}
+
+std::optional<ImageHeader> pnmSize(std::string_view b) {
     if (b.size() < 3 || b[0] != 'P' || b[1] < '1' || b[1] > '6') return std::nullopt;
     std::size_t i = 2;
     std::uint64_t v[2] = {0, 0};
@@ -117,11 +147,13 @@ std::optional<std::pair<std::uint64_t, std::uint64_t>> pnmSize(std::string_view 
         if (i >= b.size() || !std::isdigit(static_cast<unsigned char>(b[i]))) return std::nullopt;
         while (i < b.size() && std::isdigit(static_cast<unsigned char>(b[i]))) {
             out = out * 10 + static_cast<std::uint64_t>(b[i] - '0');
-            if (out > (std::uint64_t{1} << 40)) return std::pair{out, out};
+            if (out > (std::uint64_t{1} << 40)) return ImageHeader{out, out, 6};
             ++i;
         }
     }
-    return std::pair{v[0], v[1]};
+    // Bitmaps 1 byte, grey up to 2 (16 bits), colour up to 6 bytes per pixel.
+    const std::uint64_t bpp = b[1] == '1' || b[1] == '4' ? 1 : b[1] == '2' || b[1] == '5' ? 2 : 6;
+    return ImageHeader{v[0], v[1], bpp};
 }
 
 // --- Loading ---
@@ -298,15 +330,24 @@ cv::Mat decodeImage(const fs::path& image, Issues& issues) {
     std::error_code ec;
     if (!fs::exists(image, ec)) issues.fatal(image, "image file does not exist");
     const std::string bytes = readFileBytes(image, kMaxImageBytes);
+    // Only formats whose header gives the size are decoded: OpenCV would otherwise allocate
+    // whatever a 100-byte header claims before it finds the data missing.
     auto size = pngSize(bytes);
     if (!size) size = pnmSize(bytes);
-    if (size) {
-        const auto [w, h] = *size;
-        if (w > (std::uint64_t{1} << 31) || h > (std::uint64_t{1} << 31) || w * h > kMaxIoCells)
-            issues.fatal(image, "image is " + std::to_string(w) + " x " + std::to_string(h) +
-                                    " pixels, more than the limit of " +
-                                    std::to_string(kMaxIoCells));
-    }
+    if (!size) size = bmpSize(bytes);
+    if (!size)
+        issues.fatal(image,
+                     "cannot decode the image: unsupported image format (PGM / PPM, PNG or BMP "
+                     "expected)");
+    const auto [w, h, bpp] = *size;
+    if (w > (std::uint64_t{1} << 31) || h > (std::uint64_t{1} << 31) || w * h > kMaxIoCells)
+        issues.fatal(image, "image is " + std::to_string(w) + " x " + std::to_string(h) +
+                                " pixels, more than the limit of " + std::to_string(kMaxIoCells));
+    if (w * h * bpp > kMaxDecodedImageBytes)
+        issues.fatal(image, "image is " + std::to_string(w) + " x " + std::to_string(h) +
+                                " pixels of up to " + std::to_string(bpp) +
+                                " bytes: decoded it would exceed the limit of " +
+                                std::to_string(kMaxDecodedImageBytes >> 20) + " MiB");
     cv::Mat img;
     try {
         const cv::Mat buf(1, static_cast<int>(bytes.size()), CV_8U,
@@ -380,6 +421,8 @@ LoadedMap loadInto(const fs::path& yaml, std::vector<MapIssue>& out) {
     info.origin_y = f.origin[1];
     info.width = img.cols;
     info.height = img.rows;
+    if (const std::string error = info.geometryError(); !error.empty())
+        issues.fatal(yaml, "map geometry: " + error, f.origin_line);
     LoadedMap result;
     result.grid = OccupancyGrid(info, kUnknown);
     std::vector<std::uint64_t> histogram;

@@ -106,6 +106,7 @@ OccupancyGrid gridFromJson(const json& j, const jf::Where& where) {
     info.origin_x = jf::number(jf::member(j, where, "origin_x"), where / "origin_x");
     info.origin_y = jf::number(jf::member(j, where, "origin_y"), where / "origin_y");
     jf::gridSize(j, where, info.width, info.height);
+    jf::geometry(info, where);
     const std::uint64_t cells = info.cellCount();
     const std::string& encoding = jf::string(jf::member(j, where, "encoding"), where / "encoding");
     if (encoding != kGridEncoding)
@@ -202,6 +203,8 @@ Session sessionFromJson(std::string_view text, const fs::path& source) {
     s.edits = EditLayer(res);
     const jf::Where cw = ew / "cells";
     const json& cells = jf::array(jf::member(edits, ew, "cells"), cw);
+    // Any world-lattice cell may hold an edit: placing one on a grid saturates (GridInfo), so
+    // even cells no grid can reach are kept, never cast out of range.
     constexpr auto kMin = std::numeric_limits<std::int64_t>::min();
     constexpr auto kMax = std::numeric_limits<std::int64_t>::max();
     for (std::size_t i = 0; i < cells.size(); ++i) {

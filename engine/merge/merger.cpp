@@ -4,8 +4,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "grid/map_limits.h"
+
 namespace augmap {
 namespace {
+
+static_assert(kMaxMapCells <= 0xffffffffu, "Placed keeps grid indices in 32 bits");
 
 // Table I for u = 0 in branch-free arithmetic, which vectorises: occupied -> 100, unknown -> M
 // -1 and H 0, free -> 0. Checked against mergeCell for every g below.
@@ -53,14 +57,25 @@ void Merger::setEdits(EditLayer u) {
 
 const Merger::Placed& Merger::placed(const GridInfo& info) const {
     if (m_placed && m_placed->info.sameGeometry(info)) return *m_placed;
-    Placed p{info, {}, {}};
-    p.index.reserve(m_edits->size());
-    p.value.reserve(m_edits->size());
+    Placed p{info, {}, {}, {}, 0};
+    // Five bytes per edit as pairs, one per cell as a dense array: dense when that is smaller.
+    const bool dense = m_edits->size() * 5 > info.cellCount();
+    if (dense) {
+        p.dense.assign(info.cellCount(), kEditNone);
+    } else {
+        p.index.reserve(m_edits->size());
+        p.value.reserve(m_edits->size());
+    }
     for (const auto& [w, u] : m_edits->cells()) {
         const CellIndex c = info.fromWorldCell(w);
         if (!info.contains(c)) continue;
-        p.index.push_back(info.index(c));
-        p.value.push_back(u);
+        ++p.count;
+        if (dense) {
+            p.dense[info.index(c)] = u;
+        } else {
+            p.index.push_back(static_cast<std::uint32_t>(info.index(c)));
+            p.value.push_back(u);
+        }
     }
     m_placed = std::move(p);
     return *m_placed;
@@ -79,7 +94,7 @@ void Merger::applyChanges(std::span<const EditChange> changes, double resolution
     m_placed.reset();
 }
 
-MergeResult Merger::merge(const OccupancyGrid& g) const {
+MergeResult Merger::merge(const OccupancyGrid& g, bool list_edited) const {
     validateRobotMap(g);
     MergeResult r;
     if (!m_edits) {  // first step: U = M = H = G
@@ -104,13 +119,23 @@ MergeResult Merger::merge(const OccupancyGrid& g) const {
     for (std::size_t i = 0; i < n; ++i) mp[i] = uneditedM(gp[i]);
     for (std::size_t i = 0; i < n; ++i) hp[i] = uneditedH(gp[i]);
     const Placed& p = placed(info);
+    r.edited_count = p.count;
+    if (list_edited) r.edited.reserve(p.count);
     for (std::size_t k = 0; k < p.index.size(); ++k) {
         const std::size_t i = p.index[k];
         const MergedCell mc = mergeCell(gp[i], p.value[k]);
         mp[i] = mc.m;
         hp[i] = mc.h;
+        if (list_edited) r.edited.push_back(i);
     }
-    r.edited = p.index;
+    const std::int8_t* up = p.dense.data();
+    for (std::size_t i = 0; i < p.dense.size(); ++i) {
+        if (up[i] == kEditNone) continue;
+        const MergedCell mc = mergeCell(gp[i], up[i]);
+        mp[i] = mc.m;
+        hp[i] = mc.h;
+        if (list_edited) r.edited.push_back(i);
+    }
     return r;
 }
 

@@ -15,10 +15,8 @@ namespace augmap {
 using nlohmann::json;
 
 ScenarioError::ScenarioError(std::string file, std::string field, const std::string& message)
-    : std::runtime_error((file.empty() ? std::string("scenario") : file) +
-                         (field.empty() ? std::string() : ": " + field) + ": " + message),
-      m_file(std::move(file)),
-      m_field(std::move(field)) {}
+    : InputError(file.empty() ? std::string("scenario") : std::move(file), message, 0,
+                 std::move(field)) {}
 
 namespace {
 
@@ -362,7 +360,7 @@ Scenario loadScenario(const std::string& path) {
     json doc;
     try {
         doc = json::parse(in);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // syntax errors and numbers out of range (1e400)
         throw ScenarioError(path, "", std::string("invalid JSON: ") + e.what());
     }
     return parseScenario(doc, path);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/input_error.h"
 #include "sim/lidar.h"
 #include "sim/odometry_sim.h"
 #include "sim/tour.h"
@@ -14,16 +15,10 @@
 namespace augmap {
 
 // A malformed or missing scenario: names the file and the JSON field at fault.
-class ScenarioError : public std::runtime_error {
+class ScenarioError : public InputError {
 public:
     // `field` is a JSON pointer such as "/world/obstacles/2/z" (empty for the whole file).
     ScenarioError(std::string file, std::string field, const std::string& message);
-    const std::string& file() const { return m_file; }
-    const std::string& field() const { return m_field; }
-
-private:
-    std::string m_file;
-    std::string m_field;
 };
 
 // Scenario files (JSON; lengths in metres, times in seconds, angles in degrees where the key

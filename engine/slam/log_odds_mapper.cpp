@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grid/map_limits.h"
+
 namespace augmap {
 
 LogOddsMapper::LogOddsMapper(LogOddsMapperConfig cfg) : m_cfg(cfg) {
@@ -18,15 +20,16 @@ void LogOddsMapper::ensureContains(double min_x, double min_y, double max_x, dou
         max_y < m_info.maxY())
         return;
     // Grow in whole cells so that old cells keep their exact world position.
-    int add_l = 0, add_b = 0, add_r = 0, add_t = 0;
-    if (min_x < m_info.origin_x)
-        add_l = static_cast<int>(std::ceil((m_info.origin_x - min_x + m) / r));
-    if (min_y < m_info.origin_y)
-        add_b = static_cast<int>(std::ceil((m_info.origin_y - min_y + m) / r));
-    if (max_x >= m_info.maxX())
-        add_r = static_cast<int>(std::ceil((max_x - m_info.maxX() + m) / r));
-    if (max_y >= m_info.maxY())
-        add_t = static_cast<int>(std::ceil((max_y - m_info.maxY() + m) / r));
+    // Cell counts in double first: a pose jump must meet the map limit, not an int overflow.
+    double dl = 0.0, db = 0.0, dr = 0.0, dt = 0.0;
+    if (min_x < m_info.origin_x) dl = std::ceil((m_info.origin_x - min_x + m) / r);
+    if (min_y < m_info.origin_y) db = std::ceil((m_info.origin_y - min_y + m) / r);
+    if (max_x >= m_info.maxX()) dr = std::ceil((max_x - m_info.maxX() + m) / r);
+    if (max_y >= m_info.maxY()) dt = std::ceil((max_y - m_info.maxY() + m) / r);
+    checkMapSize(saturatingInt64(m_info.width + dl + dr), saturatingInt64(m_info.height + db + dt),
+                 r, "odometry mapper");
+    const int add_l = static_cast<int>(dl), add_b = static_cast<int>(db);
+    const int add_r = static_cast<int>(dr), add_t = static_cast<int>(dt);
     GridInfo ni = m_info;
     ni.origin_x -= add_l * r;
     ni.origin_y -= add_b * r;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "grid/map_limits.h"
+
 namespace augmap {
 
 TileRect TileRect::united(const TileRect& o) const {
@@ -19,6 +21,8 @@ SharedTileMap::SharedTileMap(double resolution, const TileRect& extent) : m_res(
 void SharedTileMap::growTo(const TileRect& r) {
     const TileRect ne = m_extent.united(r);
     if (ne == m_extent) return;
+    checkMapSize((std::int64_t{ne.x1} - ne.x0) * kMapTileSize,
+                 (std::int64_t{ne.y1} - ne.y0) * kMapTileSize, m_res, "particle maps");
     const int nx = ne.x1 - ne.x0, ny = ne.y1 - ne.y0;
     std::vector<std::shared_ptr<MapTile>> tiles(static_cast<std::size_t>(nx) * ny);
     std::vector<std::uint8_t> owned(tiles.size(), 0);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <numbers>
 #include <stdexcept>
@@ -101,17 +102,68 @@ bool CarmenLogSource::readLine(std::string& line) {
     line.clear();
     char buf[16384];
     auto* f = static_cast<gzFile>(m_file);
+    bool too_long = false, any = false;
     while (gzgets(f, buf, sizeof buf)) {
-        line.append(buf);
-        if (!line.empty() && line.back() == '\n') break;
+        any = true;
+        const std::size_t n = std::strlen(buf);
+        const bool ends = n > 0 && buf[n - 1] == '\n';
+        // Past the limit the rest of the line is read and dropped, never kept.
+        if (!too_long && line.size() + n > m_opts.max_line_bytes) {
+            too_long = true;
+            line.clear();
+        }
+        if (!too_long) line.append(buf, n);
+        if (ends) break;
     }
-    if (line.empty()) return false;
+    int err = Z_OK;
+    const char* msg = gzerror(f, &err);
+    if (err != Z_OK && err != Z_STREAM_END) {
+        // Z_BUF_ERROR: the .gz stream ends before its end marker (truncated); Z_DATA_ERROR: a
+        // corrupt stream. Neither is the end of the log.
+        const std::string why =
+            err == Z_BUF_ERROR ? "the file is truncated" : "the file is corrupt";
+        throw CarmenError(m_path, why + " (" + (msg ? msg : "zlib error") + "); read up to here",
+                          static_cast<int>(m_line_no + (any ? 1 : 0)));
+    }
+    if (!any) return false;
     ++m_line_no;
+    if (too_long) {
+        warn("line longer than " + std::to_string(m_opts.max_line_bytes) + " bytes, skipped");
+        line.clear();
+    }
     return true;
 }
 
-void CarmenLogSource::warn(const std::string& what) {
-    ++m_skipped;
+void CarmenLogSource::checkMotion(Stream& st, const Pose2D& pose, double& stamp, const char* what) {
+    const auto fail = [&](const std::string& m) { throw ParseError{std::string(what) + ": " + m}; };
+    if (std::abs(pose.x) > m_opts.max_coordinate || std::abs(pose.y) > m_opts.max_coordinate)
+        fail("pose (" + std::to_string(pose.x) + ", " + std::to_string(pose.y) + ") is beyond +-" +
+             std::to_string(m_opts.max_coordinate) + " m");
+    if (stamp < 0.0 || stamp > m_opts.max_timestamp)
+        fail("timestamp " + std::to_string(stamp) + " is outside 0.." +
+             std::to_string(m_opts.max_timestamp) + " s");
+    if (st.any) {
+        const double dt = std::abs(stamp - st.stamp);
+        const double d = std::hypot(pose.x - st.pose.x, pose.y - st.pose.y);
+        if (d > m_opts.max_speed * dt + m_opts.max_jump_slack)
+            fail("odometry jumps " + std::to_string(d) + " m in " + std::to_string(dt) +
+                 " s (faster than " + std::to_string(m_opts.max_speed) + " m/s), line skipped");
+        if (stamp < st.stamp) {
+            if (st.stamp - stamp > m_opts.max_time_backstep)
+                warn(std::string(what) + ": timestamp goes back " +
+                         std::to_string(st.stamp - stamp) + " s; taken as " +
+                         std::to_string(st.stamp),
+                     false);
+            stamp = st.stamp;
+        }
+    }
+    st.any = true;
+    st.stamp = stamp;
+    st.pose = pose;
+}
+
+void CarmenLogSource::warn(const std::string& what, bool skipped) {
+    if (skipped) ++m_skipped;
     if (m_warnings.size() < m_opts.max_warnings)
         m_warnings.push_back(m_basename + ":" + std::to_string(m_line_no) + ": " + what);
 }
@@ -129,6 +181,7 @@ void CarmenLogSource::parseLine(const std::string& line) {
             o.linear_velocity = f.number(4, "tv");
             o.angular_velocity = f.number(5, "rv");
             o.stamp = f.number(7, "timestamp");
+            checkMotion(m_odom_stream, o.pose, o.stamp, "ODOM");
             m_odom_history.push_back(o);
             if (m_opts.emit_odometry) m_queue.push_back({o, false});
             resolvePending(false);
@@ -148,6 +201,7 @@ void CarmenLogSource::parseLine(const std::string& line) {
             s.odom = {f.number(p + 3, "odom x"), f.number(p + 4, "odom y"),
                       normalizeAngle(f.number(p + 5, "odom theta"))};
             s.stamp = f.number(p + 6, "timestamp");
+            checkMotion(m_laser_stream, s.odom, s.stamp, "FLASER");
             beamGeometry(n, m_opts, &s.angle_min, &s.angle_increment);
             s.range_max = static_cast<float>(m_opts.max_range);
             s.laser_offset = m_opts.laser_offset;
@@ -197,6 +251,9 @@ void CarmenLogSource::parseLine(const std::string& line) {
             s.laser_offset = m_opts.laser_offset;
         }
         s.stamp = f.number(p, "timestamp");
+        // RAWLASER poses come from ODOM lines (checked there); only the stamp is checked here.
+        checkMotion(m_laser_stream, robot ? s.odom : m_laser_stream.pose, s.stamp,
+                    robot ? "ROBOTLASER1" : "RAWLASER");
         m_queue.push_back({std::move(s), needs_pose});
         resolvePending(false);
     } catch (const ParseError& e) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/input_error.h"
 #include "core/pose2d.h"
 #include "core/sensor_types.h"
 #include "sources/sensor_source.h"
@@ -24,11 +25,33 @@ struct CarmenOptions {
     Pose2D laser_offset;                       // laser pose on the base when the line carries none
     bool emit_odometry = true;                 // also yield ODOM lines as Odometry readings
     std::size_t max_warnings = 1000;           // warnings kept (skippedLines() counts them all)
+    // Hostile or broken logs. A line longer than this is skipped unread (a 1081-beam
+    // ROBOTLASER1 line with remissions is about 20 KB).
+    std::size_t max_line_bytes = std::size_t{1} << 20;
+    // Odometry that moves faster than this between two lines of the same kind is a jump no
+    // robot makes: the line is skipped with a warning (plus max_jump_slack metres of slack).
+    double max_speed = 20.0;         // m/s
+    double max_jump_slack = 1.0;     // m
+    double max_coordinate = 1e7;     // |x|, |y| of any pose, metres; beyond: line skipped
+    double max_timestamp = 1e11;     // seconds; a stamp outside 0..this skips the line
+    double max_time_backstep = 1.0;  // s; a stamp going back more than this is warned about
+};
+
+// A CARMEN log that cannot be read to its end: a truncated or corrupt .gz file. Names the file
+// and the line where reading stopped.
+class CarmenError : public InputError {
+public:
+    using InputError::InputError;
 };
 
 // A CARMEN log (plain or gzip) as a SensorSource: FLASER, ROBOTLASER1 and RAWLASER1..4 become
 // LaserScans (odom filled; RAWLASER poses interpolated from ODOM lines at the scan stamp), ODOM
-// lines Odometry readings. Malformed lines are skipped with a "file:line: message" warning.
+// lines Odometry readings. Malformed lines are skipped with a "file:line: message" warning, and
+// so are lines longer than max_line_bytes, poses beyond max_coordinate, odometry jumps faster
+// than max_speed and stamps outside 0..max_timestamp. Stamps are kept monotonic per stream
+// (laser, odometry): one that goes back is raised to the last one (warned when by more than
+// max_time_backstep; not a skipped line). next() throws CarmenError when a .gz file turns out
+// truncated or corrupt (the readings before it have been delivered).
 class CarmenLogSource final : public SensorSource {
 public:
     // Opens `path`; throws std::runtime_error naming the file when it cannot be opened.
@@ -53,7 +76,16 @@ private:
     };
     bool readLine(std::string& line);
     void parseLine(const std::string& line);
-    void warn(const std::string& what);
+    void warn(const std::string& what, bool skipped = true);
+    // Per stream (laser, odometry): the last accepted stamp and pose.
+    struct Stream {
+        bool any = false;
+        double stamp = 0.0;
+        Pose2D pose;
+    };
+    // Checks a line's pose and stamp against its stream (throws the line's ParseError) and
+    // makes the stamp monotonic; commit() records them once the line is accepted.
+    void checkMotion(Stream& s, const Pose2D& pose, double& stamp, const char* what);
     void resolvePending(bool at_end);
     Pose2D odomAt(double stamp, bool at_end, bool* ok) const;
 
@@ -67,6 +99,7 @@ private:
     std::vector<std::string> m_warnings;
     std::deque<Pending> m_queue;
     std::deque<Odometry> m_odom_history;  // recent ODOM readings for interpolation
+    Stream m_laser_stream, m_odom_stream;
 };
 
 // Opens a CARMEN log as a SensorSource; throws std::runtime_error naming the file on failure.

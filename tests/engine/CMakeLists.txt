@@ -17,3 +17,5 @@ augmap_add_test(tst_pipeline LABEL engine SOURCES tst_pipeline.cpp LIBS augmap_e
 augmap_add_test(tst_map_accuracy LABEL engine SOURCES tst_map_accuracy.cpp LIBS augmap_engine)
 augmap_add_test(tst_edit_tools LABEL engine SOURCES tst_edit_tools.cpp LIBS augmap_engine)
 augmap_add_test(tst_edit_script LABEL engine SOURCES tst_edit_script.cpp LIBS augmap_engine)
+# Hostile input (issue 14): the defects of the reliability pass, one test function each.
+augmap_add_test(tst_hostile_input LABEL engine SOURCES tst_hostile_input.cpp LIBS augmap_engine ZLIB::ZLIB)

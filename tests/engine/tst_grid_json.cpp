@@ -145,8 +145,11 @@ private slots:
                       "data has 5 values but width x height = 3 x 2 = 6");
         QVERIFY_ERROR(message("-3", "2", "[]"), "info.width must be a whole number in 0..");
         QVERIFY_ERROR(message("4294967296", "2", "[]"), "info.width must be a whole number in 0..");
-        // Each side fits in 32 bits but the product would overflow an int and exceed the limit.
-        QVERIFY_ERROR(message("2147483647", "2147483647", "[]"), "exceeds the limit of 100000000");
+        // Each side fits in 32 bits but is beyond the largest side any grid may have.
+        QVERIFY_ERROR(message("2147483647", "2147483647", "[]"),
+                      "info.width must be a whole number in 0..16777216");
+        // Each side is allowed, the product exceeds the limit.
+        QVERIFY_ERROR(message("16777216", "16777216", "[]"), "exceeds the limit of 100000000");
         QVERIFY_ERROR(message("20000", "10000", "[]"), "exceeds the limit");
     }
     void dataValues() {
