@@ -7,6 +7,7 @@ add_executable(augmap-cli
     cli/cli_main.cpp
     cli/cli_args.h cli/cli_args.cpp
     cli/cli_merge.h cli/cli_merge.cpp
+    cli/cli_check.h cli/cli_check.cpp
     cli/cli_run.h cli/cli_run.cpp)
 target_link_libraries(augmap-cli PRIVATE augmap_engine augmap_warnings)
 target_compile_definitions(augmap-cli PRIVATE AUGMAP_VERSION="${PROJECT_VERSION}")

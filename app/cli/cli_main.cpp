@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli_args.h"
+#include "cli_check.h"
 #include "cli_merge.h"
 #include "cli_run.h"
 #include "core/process_stats.h"
@@ -23,6 +24,9 @@ constexpr const char* kUsage =
     "      map with the edits in colour). --edits plays an edit script: operator actions at\n"
     "      sensor times (see engine/edit/edit_script.h); scenarios report accuracy against\n"
     "      their ground truth in metrics.json.\n"
+    "  augmap-cli check MAP.yaml\n"
+    "      Loads a map_server map as nav2's map_server would and prints the lint findings\n"
+    "      (exit 2 if nav2 would refuse it). Run it before copying a map to a robot.\n"
     "  augmap-cli params      lists the mapper parameters and their defaults\n"
     "  augmap-cli --version\n"
     "exit codes: 0 success, 1 runtime failure, 2 bad input or usage\n";
@@ -44,6 +48,7 @@ int main(int argc, char** argv) {
         if (cmd == "merge") return augmap::cli::runMerge(argc, argv);
         if (cmd == "run") return augmap::cli::runRun(argc, argv);
         if (cmd == "params") return augmap::cli::runParams();
+        if (cmd == "check") return augmap::cli::runCheck(argc, argv);
         throw augmap::cli::UsageError("unknown command '" + cmd + "'");
     } catch (const augmap::cli::UsageError& e) {
         std::fprintf(stderr, "augmap-cli: %s\n%s", e.what(), kUsage);

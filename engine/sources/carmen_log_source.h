@@ -29,9 +29,10 @@ struct CarmenOptions {
     // ROBOTLASER1 line with remissions is about 20 KB).
     std::size_t max_line_bytes = std::size_t{1} << 20;
     // Odometry that moves faster than this between two lines of the same kind is a jump no
-    // robot makes: the line is skipped with a warning (plus max_jump_slack metres of slack).
+    // robot makes: the line is skipped with a warning. max_jump_slack metres are allowed on top
+    // (some logs carry stamps rounded to 10 s: two lines then move metres "in 0 s").
     double max_speed = 20.0;         // m/s
-    double max_jump_slack = 1.0;     // m
+    double max_jump_slack = 25.0;    // m
     double max_coordinate = 1e7;     // |x|, |y| of any pose, metres; beyond: line skipped
     double max_timestamp = 1e11;     // seconds; a stamp outside 0..this skips the line
     double max_time_backstep = 1.0;  // s; a stamp going back more than this is warned about

@@ -103,6 +103,16 @@ private slots:
         QTest::newRow("missing field")
             << QByteArray("{\"info\":{\"width\":1,\"height\":1},\"data\":[0]}") << ok
             << "resolution";
+        // Hostile geometry and numbers (issue 14): refused naming the file, never "0 edited".
+        QByteArray far = ok;
+        far.replace("\"x\":-1.0", "\"x\":1e300");
+        QTest::newRow("origin 1e300") << ok << far << "u.json: info origin";
+        QByteArray fine = ok;
+        fine.replace("\"resolution\":0.05", "\"resolution\":1e-300");
+        QTest::newRow("resolution 1e-300") << fine << ok << "g.json: info resolution";
+        QByteArray huge = ok;
+        huge.replace("\"x\":-1.0", "\"x\":1e400");
+        QTest::newRow("number 1e400") << ok << huge << "u.json";
     }
     void mergeErrors() {
         QFETCH(QByteArray, robot);
@@ -121,6 +131,34 @@ private slots:
         // No temporary files left either.
         const QStringList left = QDir(m_dir.path()).entryList(QDir::Files);
         for (const QString& f : left) QVERIFY2(f == "g.json" || f == "u.json", qPrintable(f));
+    }
+
+    // `check MAP.yaml`: a good map passes with its summary, a refused one exits 2 naming why.
+    void checkMap() {
+        QTemporaryDir dir;
+        const auto path = [&](const QString& name) { return dir.filePath(name); };
+        OccupancyGrid g(GridInfo{0.05, -1.0, 2.0, 20, 10}, 0);
+        g.set({3, 3}, 100);
+        saveMap(g, path("good.yaml").toStdString());
+        QProcess p;
+        p.start(QStringLiteral(AUGMAP_CLI), {"check", path("good.yaml")});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 0);
+        QVERIFY2(p.readAllStandardOutput().contains("20 x 10 cells"), "no summary");
+        writeText(path("bad.yaml"),
+                  "image: /dev/zero\nresolution: 0.05\norigin: [0, 0, 0]\n"
+                  "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+        Result r = cli({"check", path("bad.yaml")});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("/dev/zero: error: is not a regular file"), qPrintable(r.err));
+        writeText(path("typo.yaml"),
+                  "image: good.pgm\nresolution: 0.05\norigin: [0, 0]\n"
+                  "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+        r = cli({"check", path("typo.yaml")});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("typo.yaml:3: error: origin must have 3 values"),
+                 qPrintable(r.err));
+        QCOMPARE(cli({"check"}).code, 2);
     }
 
     void mergeMissingFileAndUsage() {
