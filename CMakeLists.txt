@@ -6,6 +6,7 @@ project(augmap VERSION 0.1.0
 
 option(AUGMAP_BUILD_APP "Build the Qt application (augmap, Augmap.Core, Augmap.Ui)" ON)
 option(AUGMAP_BUILD_TESTS "Build the test suite" ON)
+option(AUGMAP_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -40,6 +41,10 @@ endif()
 if(AUGMAP_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+endif()
+if(AUGMAP_BUILD_FUZZERS)
+    enable_testing()
+    add_subdirectory(tests/fuzz)
 endif()
 
 add_subdirectory(packaging)
