@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace augmap {
 
@@ -17,19 +18,27 @@ CellRect CellRect::intersected(const CellRect& o) const {
     return r;
 }
 
+namespace {
+std::string num(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+}  // namespace
+
 std::string GridInfo::geometryError() const {
     if (!std::isfinite(resolution) || resolution < kMinResolution || resolution > kMaxResolution)
-        return "resolution " + std::to_string(resolution) + " is outside " +
-               std::to_string(kMinResolution) + ".." + std::to_string(kMaxResolution) + " m";
+        return "resolution " + num(resolution) + " is outside " + num(kMinResolution) + ".." +
+               num(kMaxResolution) + " m";
     if (width < 0 || height < 0 || width > kMaxGridSide || height > kMaxGridSide)
         return "size " + std::to_string(width) + " x " + std::to_string(height) +
                " is outside 0.." + std::to_string(kMaxGridSide) + " per side";
     if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) return "origin is not finite";
     const double cx = origin_x / resolution, cy = origin_y / resolution;
     if (std::abs(cx) + width > kMaxWorldCells || std::abs(cy) + height > kMaxWorldCells)
-        return "origin (" + std::to_string(origin_x) + ", " + std::to_string(origin_y) +
-               ") is more than " + std::to_string(static_cast<long long>(kMaxWorldCells)) +
-               " cells from the world origin at resolution " + std::to_string(resolution);
+        return "origin (" + num(origin_x) + ", " + num(origin_y) + ") is more than " +
+               num(kMaxWorldCells) + " cells from the world origin at resolution " +
+               num(resolution);
     return {};
 }
 
