@@ -13,7 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         robot.set({5, 5}, 100);
         augmap::EditLayer layer(0.1);
         for (const augmap::EditAction& a : s.actions)
-            for (const augmap::EditChange& c : augmap::actionChanges(a, robot, layer, {0.5, -1.0, 0.3}))
+            for (const augmap::EditChange& c :
+                 augmap::actionChanges(a, robot, layer, {0.5, -1.0, 0.3}))
                 layer.apply(c);
     } catch (const augmap::InputError&) {
     }

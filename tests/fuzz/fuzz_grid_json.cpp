@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             augmap::Merger merger;
             merger.setEdits(augmap::EditLayer::fromGrid(m.grid));
             (void)merger.merge(m.grid);
-        } catch (const augmap::EditError&) {       // not a valid U
+        } catch (const augmap::EditError&) {      // not a valid U
         } catch (const std::invalid_argument&) {  // not a valid G
         }
     } catch (const augmap::InputError&) {

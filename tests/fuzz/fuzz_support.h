@@ -17,8 +17,8 @@ namespace augmap::fuzz {
 // A folder of this process's own under the temp folder, created once.
 inline const std::filesystem::path& scratch() {
     static const std::filesystem::path dir = [] {
-        auto d = std::filesystem::temp_directory_path() /
-                 ("augmap-fuzz-" + std::to_string(::getpid()));
+        auto d =
+            std::filesystem::temp_directory_path() / ("augmap-fuzz-" + std::to_string(::getpid()));
         std::filesystem::create_directories(d);
         return d;
     }();
@@ -28,8 +28,8 @@ inline const std::filesystem::path& scratch() {
 // Writes bytes to scratch()/name and returns the path.
 inline std::filesystem::path writeInput(const std::string& name, std::string_view bytes) {
     const auto p = scratch() / name;
-    std::ofstream(p, std::ios::binary | std::ios::trunc).write(bytes.data(),
-                                                              static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(p, std::ios::binary | std::ios::trunc)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     return p;
 }
 
