@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli_args.h"
+#include "cli_check.h"
 #include "cli_merge.h"
 #include "cli_run.h"
 #ifdef AUGMAP_WITH_ROS1
@@ -47,6 +48,9 @@ constexpr const char* kUsage =
     "      /odom) in; /map (M, latched), /map_metadata, /map_to_unity (H), /map_robot (G), tf\n"
     "      map -> odom out; edits in on /Edited_map. slam_gmapping's ~parameters and ROS\n"
     "      remappings apply. Ctrl+C writes DIR as run does (only when built with ROS 1).\n"
+    "  augmap-cli check MAP.yaml\n"
+    "      Loads a map_server map as nav2's map_server would and prints the lint findings\n"
+    "      (exit 2 if nav2 would refuse it). Run it before copying a map to a robot.\n"
     "  augmap-cli params      lists the mapper parameters and their defaults\n"
     "  augmap-cli --version\n"
     "exit codes: 0 success, 1 runtime failure, 2 bad input or usage\n";
@@ -73,6 +77,7 @@ int main(int argc, char** argv) {
 #else
         if (cmd == "ros") throw augmap::cli::RunFailure("built without ROS 1 (AUGMAP_WITH_ROS1)");
 #endif
+        if (cmd == "check") return augmap::cli::runCheck(argc, argv);
         throw augmap::cli::UsageError("unknown command '" + cmd + "'");
     } catch (const augmap::cli::UsageError& e) {
         std::fprintf(stderr, "augmap-cli: %s\n%s", e.what(), kUsage);
