@@ -123,8 +123,8 @@ private slots:
             // Free cells are added; on the wall only my deletion is dropped.
             QCOMPARE(int(e.value), g.at(i) >= kOccupiedThreshold ? 0 : 100);
         }
-        QVERIFY(asSet(c).count(
-            {{current.cells().begin()->first.x, current.cells().begin()->first.y}, 0}));
+        const WorldCell mine = (*current.cells().begin()).first;
+        QVERIFY(asSet(c).count({{mine.x, mine.y}, 0}));
         const auto one = actionChanges(operatorAction(OperatorTool::Add, {0.075, 0.525}, {}, 0.0),
                                        g, EditLayer(0.05));
         QCOMPARE(one.size(), std::size_t(1));
