@@ -262,8 +262,9 @@ private slots:
             CarmenLogSource src(path);
             while (src.next()) {
             }
-            const std::string first = src.warnings().empty() ? "" : src.warnings().front();
-            QVERIFY2(src.warnings().empty(), first.c_str());
+            // Other warnings (the corrected logs' ODOM stamps restart at 0) are not ours here.
+            for (const std::string& w : src.warnings())
+                QVERIFY2(w.find("no-return value") == std::string::npos, w.c_str());
         }
     }
 };

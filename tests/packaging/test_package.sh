@@ -119,6 +119,17 @@ declare -A installed=()
 while read -r name status version; do
     [ "$status" = installed ] && installed[$name]=$version
 done < <(dpkg-query -W -f='${Package} ${db:Status-Status} ${Version}\n' $dep_names 2>/dev/null || true)
+# Virtual packages (e.g. qt6-websockets-abi, which shlibdeps takes from a symbols file) count as
+# installed in the version their installed provider gives them.
+while read -r provides; do
+    IFS=',' read -ra provided <<<"$provides"
+    for p in "${provided[@]}"; do
+        pname=$(echo "$p" | sed 's/(.*)//; s/[[:space:]]//g')
+        pver=$(echo "$p" | sed -n 's/.*(= *\(.*\)).*/\1/p')
+        [ -n "$pname" ] && [ -z "${installed[$pname]:-}" ] && installed[$pname]=${pver:-0}
+    done
+done < <(dpkg-query -W -f='${db:Status-Status} ${Provides}\n' 2>/dev/null |
+         sed -n 's/^installed //p' | grep -v '^$')
 IFS=',' read -ra clauses <<<"$DEPENDS"
 for clause in "${clauses[@]}"; do
     ok=0
