@@ -87,6 +87,7 @@ Item {
         function test_lineAndRectAreOneUndoStepEach() {
             grid.fitMap();
             grid.scale = grid.scale * 2;
+            session.editLayer.clearAll();  // earlier tests' edits would absorb some line cells
             const before = session.editLayer.count;
             const p = cellPoint(g => g >= 0 && g < 20);
             verify(p !== null);
