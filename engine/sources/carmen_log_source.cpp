@@ -309,10 +309,9 @@ void CarmenLogSource::resolvePending(bool at_end) {
 }
 
 void CarmenLogSource::throwNoLaser(const std::string& where) const {
-    throw std::runtime_error(m_path +
-                             ": not a CARMEN log: no laser lines (FLASER, ROBOTLASER1, "
-                             "RAWLASER1-4) " +
-                             where);
+    throw CarmenError(m_path,
+                      "not a CARMEN log: no laser lines (FLASER, ROBOTLASER1, RAWLASER1-4) " +
+                          where);
 }
 
 std::optional<SensorReading> CarmenLogSource::next() {

@@ -56,7 +56,7 @@ public:
 // than max_speed and stamps outside 0..max_timestamp. Stamps are kept monotonic per stream
 // (laser, odometry): one that goes back is raised to the last one (warned when by more than
 // max_time_backstep; not a skipped line). next() throws CarmenError when a .gz file turns out
-// truncated or corrupt (the readings before it have been delivered), and std::runtime_error
+// truncated or corrupt (the readings before it have been delivered), and also CarmenError
 // naming the file when it holds no laser line (in its first kCarmenProbeLines lines, or at
 // all): it is not a CARMEN log.
 inline constexpr std::size_t kCarmenProbeLines = 5000;

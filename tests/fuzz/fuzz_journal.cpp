@@ -6,6 +6,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto path = augmap::fuzz::writeInput("edits.journal", augmap::fuzz::asText(data, size));
     try {
         const augmap::JournalReplay r = augmap::EditJournal::replay(path);
+        if (r.resolution <= 0.0) return 0;  // an empty journal: nothing to restore or append to
         augmap::EditLayer layer(r.resolution);
         r.applyTo(layer);
         augmap::EditJournal j(path, r.resolution);
