@@ -20,6 +20,7 @@
 #include "io/atomic_file.h"
 #include "io/map_picture.h"
 #include "io/map_yaml.h"
+#include "pipeline/edit_script_player.h"
 #include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
 #include "slam/gmapping_params.h"

@@ -1,4 +1,4 @@
-target_sources(augmap_engine PRIVATE
+target_sources(augmap_engine_core PRIVATE
     pose2d.h
     sensor_types.h
     input_error.h input_error.cpp

@@ -7,8 +7,6 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "sources/simulator_source.h"
-
 namespace augmap {
 
 namespace {
@@ -124,12 +122,6 @@ MapAccuracy computeMapAccuracy(const OccupancyGrid& map, const OccupancyGrid& gr
                                         : 0.0;
     a.free_agreement = ratio(a.free_both, a.free_either);
     return a;
-}
-
-std::optional<Pose2D> mapFrameInWorld(const SimulatorSource& source) {
-    const std::vector<TimedPose>& t = source.trueTrajectory();
-    if (t.empty()) return std::nullopt;
-    return t.front().pose;
 }
 
 }  // namespace augmap

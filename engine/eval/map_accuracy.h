@@ -8,8 +8,6 @@
 
 namespace augmap {
 
-class SimulatorSource;
-
 // How a map is scored against the ground truth (all distances in ground-truth cells).
 struct AccuracyOptions {
     // A predicted occupied cell is right if a ground-truth occupied cell lies within this many
@@ -53,8 +51,6 @@ struct MapAccuracy {
 MapAccuracy computeMapAccuracy(const OccupancyGrid& map, const OccupancyGrid& ground_truth,
                                const Pose2D& map_in_truth = {}, const AccuracyOptions& opts = {});
 
-// The pose of a mapper's map frame in the simulated world: mappers put the robot's pose at the
-// first scan at the map origin, so it is the true pose at the first scan. Empty before it.
-std::optional<Pose2D> mapFrameInWorld(const SimulatorSource& source);
+// A simulated run's map_in_truth: mapFrameInWorld (sources/simulator_source.h).
 
 }  // namespace augmap

@@ -1,4 +1,4 @@
-target_sources(augmap_engine PRIVATE
+target_sources(augmap_engine_grid PRIVATE
     grid_info.h grid_info.cpp
     map_limits.h
     dirty_tiles.h dirty_tiles.cpp

@@ -1,6 +1,6 @@
 # engine/io: map_server YAML + image, rosbridge OccupancyGrid JSON, pictures, session files and
-# the edit journal. Internal helpers: json_fields.
-target_sources(augmap_engine PRIVATE
+# the edit journal.
+target_sources(augmap_engine_io PRIVATE
     io_error.h io_error.cpp
     atomic_file.h atomic_file.cpp
     json_fields.h json_fields.cpp
@@ -9,3 +9,7 @@ target_sources(augmap_engine PRIVATE
     map_picture.h map_picture.cpp
     session.h session.cpp
     edit_journal.h edit_journal.cpp)
+target_link_libraries(augmap_engine_io PRIVATE ${OpenCV_LIBS} yaml-cpp ZLIB::ZLIB)
+target_include_directories(augmap_engine_io SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# Internal: typed JSON field reading for the readers here (included as "json_fields.h").
+augmap_engine_internal(io json_fields.h)

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
-#include "io/json_fields.h"
+#include "json_fields.h"  // internal to engine/io
 
 namespace augmap {
 

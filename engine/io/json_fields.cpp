@@ -1,4 +1,4 @@
-#include "io/json_fields.h"
+#include "json_fields.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.h"
-#include "io/json_fields.h"
+#include "json_fields.h"  // internal to engine/io
 #include "merge/merge_rule.h"
 
 namespace augmap {

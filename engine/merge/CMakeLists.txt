@@ -1,4 +1,4 @@
-target_sources(augmap_engine PRIVATE
+target_sources(augmap_engine_merge PRIVATE
     merge_rule.h
     edit_layer.h edit_layer.cpp
     merger.h merger.cpp

@@ -39,4 +39,10 @@ std::unique_ptr<SimulatorSource> makeSimulatorSource(const Scenario& scenario,
     return std::make_unique<SimulatorSource>(scenario, seed_override);
 }
 
+std::optional<Pose2D> mapFrameInWorld(const SimulatorSource& source) {
+    const std::vector<TimedPose>& t = source.trueTrajectory();
+    if (t.empty()) return std::nullopt;
+    return t.front().pose;
+}
+
 }  // namespace augmap

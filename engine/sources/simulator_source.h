@@ -51,4 +51,8 @@ private:
 std::unique_ptr<SimulatorSource> makeSimulatorSource(const Scenario& scenario,
                                                      std::optional<std::uint64_t> seed_override);
 
+// The pose of a mapper's map frame in the simulated world: mappers put the robot's pose at the
+// first scan at the map origin, so it is the true pose at the first scan. Empty before it.
+std::optional<Pose2D> mapFrameInWorld(const SimulatorSource& source);
+
 }  // namespace augmap

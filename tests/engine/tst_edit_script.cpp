@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "edit/edit_script.h"
+#include "pipeline/edit_script_player.h"
 #include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
 #include "test_data.h"

@@ -10,6 +10,7 @@
 #include "eval/map_accuracy.h"
 #include "eval/trajectory_eval.h"
 #include "merge/merger.h"
+#include "pipeline/edit_script_player.h"
 #include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
 #include "sources/simulator_source.h"

@@ -11,7 +11,9 @@ set(AUGMAP_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz target runs under cte
 
 set(AUGMAP_FUZZ_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
-target_compile_options(augmap_engine PRIVATE -fsanitize=fuzzer-no-link ${AUGMAP_FUZZ_SANITIZE})
+foreach(layer IN LISTS AUGMAP_ENGINE_TARGETS)  # every engine folder's library
+    target_compile_options(${layer} PRIVATE -fsanitize=fuzzer-no-link ${AUGMAP_FUZZ_SANITIZE})
+endforeach()
 target_link_options(augmap_engine INTERFACE ${AUGMAP_FUZZ_SANITIZE})
 
 foreach(name carmen map_yaml grid_json session journal edit_script scenario)
