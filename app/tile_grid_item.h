@@ -219,7 +219,7 @@ private:
     EditLayerModel* strokeModel() const;
     QPointF worldToItem(double wx, double wy) const;
     QPointF itemToWorld(const QPointF& p) const;
-    double res() const { return m_snapshot ? m_snapshot->merged->info().resolution : 0.05; }
+    double res() const { return m_snapshot ? m_snapshot->merged->info().resolution : kDefaultResolution; }
 
     MapSnapshotRef m_given;
     MapSnapshotPtr m_snapshot;  // the map shown

@@ -70,10 +70,14 @@ struct CellRect {
     friend bool operator==(const CellRect&, const CellRect&) = default;
 };
 
+// The default map resolution, metres per cell (GMapping's delta, map_server's usual 5 cm): the
+// one constant every default grid, edit layer, mapper and session starts from.
+inline constexpr double kDefaultResolution = 0.05;
+
 // Geometry of a grid: the single place for world <-> cell conversion.
 // origin is the world position of the lower-left corner of cell (0, 0); no rotation.
 struct GridInfo {
-    double resolution = 0.05;  // metres per cell
+    double resolution = kDefaultResolution;  // metres per cell
     double origin_x = 0.0;
     double origin_y = 0.0;
     int width = 0;

@@ -20,8 +20,8 @@ inline constexpr int kSessionFormatVersion = 1;
 // Everything needed to resume a mapping session.
 struct Session {
     OccupancyGrid robot_map;  // G, values -1..100
-    EditLayer edits{0.05};    // U; its resolution must match robot_map's (unless the map is empty)
-    EditLayer keepout{0.05};  // keepout zone for nav2 (cells 100); same resolution as edits
+    EditLayer edits{kDefaultResolution};    // U; its resolution must match robot_map's (unless the map is empty)
+    EditLayer keepout{kDefaultResolution};  // keepout zone for nav2 (cells 100); same resolution as edits
     std::vector<TimedPose> trajectory;
     nlohmann::json settings = nlohmann::json::object();
 };

@@ -36,7 +36,7 @@ class EditLayer {
     using Sparse = std::unordered_map<WorldCell, std::int8_t, WorldCellHash>;
 
 public:
-    explicit EditLayer(double resolution = 0.05);
+    explicit EditLayer(double resolution = kDefaultResolution);
 
     double resolution() const { return m_resolution; }
     // Sets world cell w to value (0 removes). Throws EditError for any other value.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/input_error.h"
+#include "grid/grid_info.h"
 #include "sim/lidar.h"
 #include "sim/odometry_sim.h"
 #include "sim/tour.h"
@@ -57,7 +58,7 @@ struct Scenario {
     std::vector<SlipEvent> slips;
     std::vector<MoveEvent> moves;
     double robot_height = 0.8;              // m: obstacles starting below this block the robot
-    double ground_truth_resolution = 0.05;  // m per cell of the ground-truth map
+    double ground_truth_resolution = kDefaultResolution;  // m per cell of the ground-truth map
 };
 
 // Parses a scenario document; `file` names its origin in errors. Throws ScenarioError.

@@ -4,6 +4,8 @@
 #include <string_view>
 #include <vector>
 
+#include "grid/grid_info.h"
+
 namespace augmap {
 
 // Parameters of the RBPF mapper, named and defaulted as slam_gmapping's ROS parameters.
@@ -25,7 +27,7 @@ struct GMappingParams {
     double srt = 0.2;                // odometry error: rotation from translation
     double str = 0.1;                // odometry error: translation from rotation
     double stt = 0.2;                // odometry error: rotation from rotation
-    double delta = 0.05;             // map resolution, metres per cell
+    double delta = kDefaultResolution;  // map resolution, metres per cell
     double maxUrange = 80.0;         // usable laser range: beams are cropped here
     double maxRange = 0.0;           // beams at or beyond are ignored (0 = the scan's range_max)
     double xmin = -100.0;            // initial map extent, metres (map frame)

@@ -8,7 +8,7 @@
 namespace augmap {
 
 struct LogOddsMapperConfig {
-    double resolution = 0.05;
+    double resolution = kDefaultResolution;
     double initial_size = 20.0;  // metres, square, centred on the start pose
     double max_urange = 20.0;    // beams are integrated up to this range
     double l_occ = 0.85;         // log-odds increment at a hit

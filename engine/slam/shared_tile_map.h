@@ -124,7 +124,7 @@ public:
     TileRect usedExtent() const;
 
 private:
-    double m_res = 0.05;
+    double m_res = kDefaultResolution;
     TileRect m_extent;
     int m_tiles_x = 0, m_tiles_y = 0;
     std::vector<std::shared_ptr<MapTile>> m_tiles;

@@ -4,11 +4,13 @@
 #include <string_view>
 #include <vector>
 
+#include "grid/grid_info.h"
+
 namespace augmap {
 
 // Parameters of the graph mapper (GraphMapper), by name for `augmap-cli params` and --param.
 struct GraphParams {
-    double resolution = 0.05;    // map and matcher cell size, metres
+    double resolution = kDefaultResolution;  // map and matcher cell size, metres
     double node_distance = 0.5;  // metres travelled before a scan becomes a node
     double node_angle = 0.5;     // radians turned before a scan becomes a node
     double max_range = 0.0;      // beams at or beyond are ignored (0 = the scan's range_max)

@@ -4,6 +4,8 @@
 #include <span>
 #include <vector>
 
+#include "grid/grid_info.h"
+
 namespace augmap {
 
 // A point in the plane (world or robot frame, metres).
@@ -43,7 +45,7 @@ public:
     }
 
 private:
-    double m_res = 0.05;
+    double m_res = kDefaultResolution;
     int m_x0 = 0, m_y0 = 0, m_w = 0, m_h = 0;
     std::vector<float> m_v;
     int m_pad = 0, m_pw = 0, m_ph = 0;  // levels cover [x0 - pad, x0 + w) x [y0 - pad, y0 + h)
