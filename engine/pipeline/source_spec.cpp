@@ -1,7 +1,9 @@
 #include <filesystem>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 
+#include "core/input_error.h"
 #include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
 #include "sim/scenario.h"
@@ -74,7 +76,11 @@ std::optional<SourceSpec::MapperKind> mapperKindFromName(std::string_view name) 
 }
 
 std::string mapperKindNames() {
-    return "rbpf, odometry or graph";
+    std::string names;
+    const std::size_t n = std::size(kMapperNames);
+    for (std::size_t i = 0; i < n; ++i)
+        names += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string(kMapperNames[i].second);
+    return names;
 }
 
 void validateMapperParams(SourceSpec::MapperKind kind,
@@ -103,21 +109,23 @@ nlohmann::json sourceSpecToJson(const SourceSpec& spec) {
 }
 
 void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec) {
+    // An InputError naming the field ("source spec: source.kind: must be ...").
+    const auto fail = [](const std::string& field, const std::string& detail) {
+        throw InputError("source spec", detail, 0, field);
+    };
     auto field = [&](const char* name) -> const nlohmann::json& {
-        if (!j.is_object() || !j.contains(name))
-            throw std::invalid_argument(std::string("source: missing ") + name);
+        if (!j.is_object() || !j.contains(name)) fail(std::string("source.") + name, "is missing");
         return j.at(name);
     };
     try {
         const std::string kind = field("kind").get<std::string>();
         if (kind != "scenario" && kind != "carmen_log" && kind != "ros1")
-            throw std::invalid_argument("source.kind must be scenario, carmen_log or ros1");
+            fail("source.kind", "must be scenario, carmen_log or ros1");
         const std::optional<SourceSpec::MapperKind> mapper =
             mapperKindFromName(field("mapper").get<std::string>());
-        if (!mapper) throw std::invalid_argument("source.mapper must be " + mapperKindNames());
+        if (!mapper) fail("source.mapper", "must be " + mapperKindNames());
         const int particles = field("particles").get<int>();
-        if (particles < 1 || particles > 10000)
-            throw std::invalid_argument("source.particles out of range");
+        if (particles < 1 || particles > 10000) fail("source.particles", "must be 1..10000");
         spec.kind = kind == "scenario"     ? SourceSpec::Kind::Scenario
                     : kind == "carmen_log" ? SourceSpec::Kind::CarmenLog
                                            : SourceSpec::Kind::Ros1;
@@ -128,8 +136,8 @@ void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec) {
         spec.threads = j.value("threads", 0);
         spec.mapper_params = j.value("params", std::map<std::string, double>{});
         spec.link_options = j.value("link", std::map<std::string, std::string>{});
-    } catch (const nlohmann::json::exception& e) {
-        throw std::invalid_argument(std::string("source: ") + e.what());
+    } catch (const nlohmann::json::exception& e) {  // a field of the wrong type
+        fail("source", e.what());
     }
 }
 

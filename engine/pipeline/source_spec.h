@@ -63,8 +63,8 @@ std::vector<std::string> defaultScenarioDirs(const std::string& executable_dir);
 
 // The spec's source and mapper settings as JSON (no scenario dirs, resume state or run id).
 nlohmann::json sourceSpecToJson(const SourceSpec& spec);
-// Reads sourceSpecToJson() output into `spec` (other fields kept). Throws std::invalid_argument
-// naming the bad field.
+// Reads sourceSpecToJson() output into `spec` (other fields kept). Throws InputError
+// (core/input_error.h) naming the bad field.
 void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec);
 
 // Builds the pipelines of a live kind (a robot link library registers one at start-up, so the

@@ -86,10 +86,10 @@ CarmenLogSource::CarmenLogSource(const std::string& path, CarmenOptions opts)
     : m_path(path), m_basename(std::filesystem::path(path).filename().string()), m_opts(opts) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
-        throw std::runtime_error("cannot open CARMEN log '" + path + "': no such file");
+        throw CarmenError(path, "cannot open CARMEN log: no such file");
     m_file_size = static_cast<std::size_t>(std::filesystem::file_size(path, ec));
     gzFile f = gzopen(path.c_str(), "rb");
-    if (!f) throw std::runtime_error("cannot open CARMEN log '" + path + "'");
+    if (!f) throw CarmenError(path, "cannot open CARMEN log");
     gzbuffer(f, 1 << 17);
     m_file = f;
 }

@@ -42,8 +42,8 @@ struct CarmenOptions {
     double max_time_backstep = 1.0;  // s; a stamp going back more than this is warned about
 };
 
-// A CARMEN log that cannot be read to its end: a truncated or corrupt .gz file. Names the file
-// and the line where reading stopped.
+// A CARMEN log that cannot be opened (missing, unreadable) or read to its end (a truncated or
+// corrupt .gz file; not a CARMEN log). Names the file and the line where reading stopped.
 class CarmenError : public InputError {
 public:
     using InputError::InputError;

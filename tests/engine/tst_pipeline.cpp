@@ -3,7 +3,10 @@
 
 #include <cmath>
 #include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
 
+#include "core/input_error.h"
 #include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
 #include "sim/scenario.h"
@@ -187,6 +190,37 @@ private slots:
             const Pose2D a = traj.back().pose, b = u->trajectory[traj.size()].pose;
             QVERIFY(std::hypot(a.x - b.x, a.y - b.y) < 0.5);
         }
+    }
+
+    // A bad source spec (a session's settings.source, the journal's source) is an InputError
+    // naming the field, like every other bad input; nlohmann's type errors do not escape.
+    void badSourceSpecIsAnInputErrorNamingTheField() {
+        const nlohmann::json good = sourceSpecToJson(SourceSpec{});
+        const auto fieldOf = [](nlohmann::json j) -> std::string {
+            SourceSpec spec;
+            try {
+                sourceSpecFromJson(j, spec);
+            } catch (const InputError& e) {
+                return e.field();
+            }
+            return "(accepted)";
+        };
+        nlohmann::json j = good;
+        j["kind"] = "tape";
+        QCOMPARE(fieldOf(j), std::string("source.kind"));
+        j = good;
+        j["mapper"] = "slam";
+        QCOMPARE(fieldOf(j), std::string("source.mapper"));
+        j = good;
+        j["particles"] = 0;
+        QCOMPARE(fieldOf(j), std::string("source.particles"));
+        j = good;
+        j.erase("location");
+        QCOMPARE(fieldOf(j), std::string("source.location"));
+        j = good;
+        j["seed"] = "one";  // a type error inside nlohmann
+        QCOMPARE(fieldOf(j), std::string("source"));
+        QCOMPARE(fieldOf(good), std::string("(accepted)"));
     }
 };
 
