@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include "core/process_stats.h"
+#include "pipeline/source_spec.h"
 
 Q_IMPORT_QML_PLUGIN(Augmap_CorePlugin)
 Q_IMPORT_QML_PLUGIN(Augmap_UiPlugin)
@@ -60,9 +61,13 @@ int main(int argc, char* argv[]) {
     QCommandLineOption scenario({QStringLiteral("s"), QStringLiteral("scenario")},
                                 QStringLiteral("Simulated scenario to map (default: lab)."),
                                 QStringLiteral("name"), QStringLiteral("lab"));
+    const QString default_mapper =
+        QString::fromStdString(augmap::mapperKindName(augmap::SourceSpec{}.mapper));
     QCommandLineOption mapper(QStringLiteral("mapper"),
-                              QStringLiteral("Mapper: rbpf (default) or odometry."),
-                              QStringLiteral("kind"), QStringLiteral("rbpf"));
+                              QStringLiteral("Mapper: %1 (default: %2).")
+                                  .arg(QString::fromStdString(augmap::mapperKindNames()),
+                                       default_mapper),
+                              QStringLiteral("kind"), default_mapper);
     QCommandLineOption quitAfter(QStringLiteral("quit-after"),
                                  QStringLiteral("Quit after this many seconds (smoke tests)."),
                                  QStringLiteral("seconds"));

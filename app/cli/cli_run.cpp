@@ -272,7 +272,7 @@ int runRun(int argc, char** argv) {
         args.integer("seed", 1, 0, std::numeric_limits<long long>::max()));
     spec.threads = static_cast<int>(args.integer("threads", 0, 0, 256));
     const std::optional<SourceSpec::MapperKind> mapper =
-        mapperKindFromName(args.value("mapper").value_or("rbpf"));
+        mapperKindFromName(args.value("mapper").value_or(mapperKindName(SourceSpec{}.mapper)));
     if (!mapper) throw UsageError("--mapper must be " + mapperKindNames());
     spec.mapper = *mapper;
     for (const std::string& p : args.all("param")) {
