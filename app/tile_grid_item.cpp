@@ -3,9 +3,11 @@
 #include <QCursor>
 #include <QQuickWindow>
 #include <QSGRendererInterface>
+#include <QThreadPool>
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <numbers>
 
 #include "edit_layer_model.h"
@@ -17,9 +19,16 @@ namespace augmap {
 
 namespace {
 
-// Tiles coloured per frame beyond those in view, so the rest of the map is ready when the
-// operator pans or zooms out, without one long first frame.
-constexpr int kPrefetchTilesPerFrame = 8;
+// Tiles per pool task: the tiles in view come back in a few batches, both cores colouring.
+constexpr std::size_t kTilesPerBatch = 8;
+// Tiles out of view uploaded per frame (those in view all at once).
+constexpr int kUploadsPerFrame = 8;
+
+// What one pool task colours: tile rectangles and the edits and keepout cells in each.
+struct TileJob {
+    std::vector<CellRect> rects;
+    std::vector<std::vector<CellEdit>> edits, keepout;
+};
 
 OperatorTool operatorTool(TileGridItem::Tool t) {
     using T = TileGridItem::Tool;
@@ -45,8 +54,27 @@ OperatorTool operatorTool(TileGridItem::Tool t) {
 
 }  // namespace
 
+// The item the pool's images go to, while it exists (the destructor clears it under the lock,
+// so no task posts to a deleted item; posted calls die with their receiver).
+struct TileGridItem::Mailbox {
+    std::mutex mutex;
+    TileGridItem* item = nullptr;
+};
+
+// Images coloured by one pool task: tile index, the tile's version when it was handed out.
+struct TileGridItem::TileBatch {
+    std::uint64_t epoch = 0;
+    std::vector<int> tiles;
+    std::vector<std::uint32_t> versions;
+    std::vector<QImage> images;
+};
+
 TileGridItem::TileGridItem(QQuickItem* parent)
-    : QQuickItem(parent), m_own_camera(new MapCamera(this)), m_camera(m_own_camera) {
+    : QQuickItem(parent),
+      m_own_camera(new MapCamera(this)),
+      m_camera(m_own_camera),
+      m_mailbox(std::make_shared<Mailbox>()) {
+    m_mailbox->item = this;
     setFlag(ItemHasContents, true);
     setAcceptedMouseButtons(Qt::LeftButton | Qt::MiddleButton | Qt::RightButton);
     setAcceptHoverEvents(true);
@@ -57,14 +85,17 @@ TileGridItem::TileGridItem(QQuickItem* parent)
     updateCursorShape();
 }
 
-TileGridItem::~TileGridItem() = default;  // the nodes belong to the scene graph
+TileGridItem::~TileGridItem() {  // the nodes belong to the scene graph
+    const std::lock_guard lock(m_mailbox->mutex);
+    m_mailbox->item = nullptr;  // tasks still colouring deliver nowhere
+}
 
 void TileGridItem::releaseResources() {
     // The scene graph deletes our nodes (and their textures) with the window's resources: the
     // next frame makes every tile again.
     m_new_geometry = true;
-    m_ready.clear();
-    std::fill(m_tile_dirty.begin(), m_tile_dirty.end(), 1);
+    for (std::size_t i = 0; i < m_tile_state.size(); ++i) markTileDirty(i);
+    updatePending();
 }
 
 void TileGridItem::setSnapshot(const MapSnapshotRef& s) {
@@ -92,7 +123,8 @@ void TileGridItem::show(MapSnapshotPtr next) {
         for (int ty = 0; ty < m_tiles_y; ++ty)
             for (int tx = 0; tx < m_tiles_x; ++tx)
                 if (changed.isDirty(tx, ty) || robot_changed.isDirty(tx, ty))
-                    m_tile_dirty[static_cast<std::size_t>(ty) * m_tiles_x + tx] = 1;
+                    markTileDirty(static_cast<std::size_t>(ty) * m_tiles_x + tx);
+        updatePending();
     }
     if (m_snapshot && !m_camera->framed() && width() > 0 && height() > 0) resetView();
     emit mapChanged();
@@ -102,20 +134,44 @@ void TileGridItem::show(MapSnapshotPtr next) {
 void TileGridItem::markAllTilesDirty() {
     if (!m_snapshot) {
         m_tiles_x = m_tiles_y = 0;
-        m_tile_dirty.clear();
-        m_ready.clear();
+        m_tile_state.clear();
+        m_tile_version.clear();
+        m_tile_image.clear();
+        ++m_tile_epoch;
         m_new_geometry = true;
+        updatePending();
         return;
     }
     const GridInfo& info = m_snapshot->merged->info();
-    if (!info.sameGeometry(m_tile_geometry) || m_tile_dirty.empty()) {
+    if (!info.sameGeometry(m_tile_geometry) || m_tile_state.empty()) {
         m_tile_geometry = info;
         m_tiles_x = (info.width + m_tile_size - 1) / m_tile_size;
         m_tiles_y = (info.height + m_tile_size - 1) / m_tile_size;
+        const std::size_t n = static_cast<std::size_t>(m_tiles_x) * m_tiles_y;
         m_new_geometry = true;
-        m_ready.clear();
+        ++m_tile_epoch;  // images on their way are for the old tiling
+        m_tile_state.assign(n, TileState::Dirty);
+        m_tile_version.assign(n, 0);
+        m_tile_image.assign(n, QImage());
+    } else {
+        for (std::size_t i = 0; i < m_tile_state.size(); ++i) markTileDirty(i);
     }
-    m_tile_dirty.assign(static_cast<std::size_t>(m_tiles_x) * m_tiles_y, 1);
+    updatePending();
+}
+
+void TileGridItem::markTileDirty(std::size_t i) {
+    ++m_tile_version[i];  // an image on its way for this tile is out of date
+    m_tile_state[i] = TileState::Dirty;
+    m_tile_image[i] = QImage();
+}
+
+void TileGridItem::updatePending() {
+    const int n =
+        static_cast<int>(std::count_if(m_tile_state.begin(), m_tile_state.end(),
+                                       [](TileState t) { return t != TileState::Clean; }));
+    if (n == m_tiles_pending) return;
+    m_tiles_pending = n;
+    emit tilesPendingChanged();
 }
 
 void TileGridItem::redraw() {
@@ -196,14 +252,14 @@ void TileGridItem::setShowEdits(bool on) {
 }
 
 void TileGridItem::onEditCells(const std::vector<WorldCell>& cells) {
-    if (!m_snapshot || m_tile_dirty.empty()) return;
+    if (!m_snapshot || m_tile_state.empty()) return;
     const GridInfo& info = m_snapshot->merged->info();
     for (const WorldCell& w : cells) {
         const CellIndex c = info.fromWorldCell(w);
         if (!info.contains(c)) continue;
-        m_tile_dirty[static_cast<std::size_t>(c.y / m_tile_size) * m_tiles_x + c.x / m_tile_size] =
-            1;
+        markTileDirty(static_cast<std::size_t>(c.y / m_tile_size) * m_tiles_x + c.x / m_tile_size);
     }
+    updatePending();
     redraw();
 }
 
@@ -553,18 +609,8 @@ void TileGridItem::keyPressEvent(QKeyEvent* e) {
         QQuickItem::keyPressEvent(e);
         return;
     }
-    // Single-key tools (as in GIMP and RViz): the letter is shown in each tool's tooltip.
-    static const std::pair<int, Tool> kToolKeys[] = {
-        {Qt::Key_H, Tool::Pan},         {Qt::Key_A, Tool::Add},     {Qt::Key_D, Tool::Delete},
-        {Qt::Key_Escape, Tool::Delete}, {Qt::Key_K, Tool::Keepout}, {Qt::Key_U, Tool::Unknown},
-        {Qt::Key_L, Tool::Line},        {Qt::Key_R, Tool::Rect},    {Qt::Key_E, Tool::Erase},
-        {Qt::Key_V, Tool::Revert},      {Qt::Key_P, Tool::Pose},    {Qt::Key_M, Tool::Measure}};
-    for (const auto& [key, t] : kToolKeys)
-        if (e->key() == key) {
-            setTool(t);
-            e->accept();
-            return;
-        }
+    // Tool keys are not here: each tool's single-key shortcut is its action's (AppActions.qml),
+    // the one definition the menu, toolbar and tooltip show. The map has only view keys.
     switch (e->key()) {
         case Qt::Key_Left:
             panBy(-step, 0);
@@ -593,51 +639,111 @@ void TileGridItem::keyPressEvent(QKeyEvent* e) {
 }
 
 void TileGridItem::updatePolish() {
-    // GUI thread: colour the tiles that changed, those in view first, a few others per frame.
-    if (!m_snapshot || m_tile_dirty.empty()) return;
-    const TiledGrid& h = *m_snapshot->merged;
-    const TiledGrid& g = *m_snapshot->robot;
-    const GridInfo& info = h.info();
-    const bool edits_shown = m_show_edits && m_display_mode != DisplayMode::Robot;
-    const EditLayer* layer = edits_shown && m_edits ? &m_edits->layer() : nullptr;
-    const EditLayer* keepout = edits_shown && m_keepout ? &m_keepout->layer() : nullptr;
+    colourDueTiles();
+}
+
+CellRect TileGridItem::viewTiles(int ring) const {
+    // Tiles [x0, x1] x [y0, y1] (inclusive) under the item, and `ring` more all round.
+    const GridInfo& info = m_snapshot->merged->info();
     const QPointF lo = itemToWorld({0, height()}), hi = itemToWorld({width(), 0});
     const double t = m_tile_size * info.resolution;
-    // Tiles in view, and one more all round.
-    const int vx0 = std::max(0, static_cast<int>(std::floor((lo.x() - info.origin_x) / t)) - 1);
-    const int vy0 = std::max(0, static_cast<int>(std::floor((lo.y() - info.origin_y) / t)) - 1);
-    const int vx1 =
-        std::min(m_tiles_x - 1, static_cast<int>(std::floor((hi.x() - info.origin_x) / t)) + 1);
-    const int vy1 =
-        std::min(m_tiles_y - 1, static_cast<int>(std::floor((hi.y() - info.origin_y) / t)) + 1);
-    DirtyTiles layout(info.width, info.height, m_tile_size);
-    auto build = [&](int tx, int ty) {
-        const std::size_t i = static_cast<std::size_t>(ty) * m_tiles_x + tx;
-        m_tile_dirty[i] = 0;
-        QImage img = renderTile(g, h, layer, layout.tileRect(tx, ty), keepout,
-                                static_cast<TileMode>(m_display_mode));
-        const auto it = std::find_if(m_ready.begin(), m_ready.end(),
-                                     [&](const auto& r) { return r.first == static_cast<int>(i); });
-        if (it != m_ready.end())
-            it->second = std::move(img);
-        else
-            m_ready.emplace_back(static_cast<int>(i), std::move(img));
+    auto at = [&](double w, double o) { return static_cast<int>(std::floor((w - o) / t)); };
+    return {std::max(0, at(lo.x(), info.origin_x) - ring),
+            std::max(0, at(lo.y(), info.origin_y) - ring),
+            std::min(m_tiles_x - 1, at(hi.x(), info.origin_x) + ring),
+            std::min(m_tiles_y - 1, at(hi.y(), info.origin_y) + ring)};
+}
+
+int TileGridItem::tilesPendingInView() const {
+    if (!m_snapshot || m_tile_state.empty()) return 0;
+    const CellRect v = viewTiles(0);
+    int n = 0;
+    for (int ty = v.y0; ty <= v.y1; ++ty)
+        for (int tx = v.x0; tx <= v.x1; ++tx)
+            n += m_tile_state[static_cast<std::size_t>(ty) * m_tiles_x + tx] != TileState::Clean;
+    return n;
+}
+
+void TileGridItem::colourDueTiles() {
+    // GUI thread: hand the due tiles to the pool, those in view (and one tile round them) first.
+    if (!m_snapshot || m_tile_state.empty()) return;
+    const GridInfo& info = m_snapshot->merged->info();
+    const auto [vx0, vy0, vx1, vy1] = viewTiles(1);
+    std::vector<int> due;
+    auto take = [&](std::size_t i) {
+        if (m_tile_state[i] != TileState::Dirty) return;
+        m_tile_state[i] = TileState::Colouring;
+        due.push_back(static_cast<int>(i));
     };
     for (int ty = vy0; ty <= vy1; ++ty)
-        for (int tx = vx0; tx <= vx1; ++tx)
-            if (m_tile_dirty[static_cast<std::size_t>(ty) * m_tiles_x + tx]) build(tx, ty);
-    int extra = 0;
-    bool more = false;
-    for (std::size_t i = 0; i < m_tile_dirty.size(); ++i) {
-        if (!m_tile_dirty[i]) continue;
-        if (extra == kPrefetchTilesPerFrame) {
-            more = true;
-            break;
-        }
-        build(static_cast<int>(i) % m_tiles_x, static_cast<int>(i) / m_tiles_x);
-        ++extra;
+        for (int tx = vx0; tx <= vx1; ++tx) take(static_cast<std::size_t>(ty) * m_tiles_x + tx);
+    const std::size_t in_view = due.size();  // batches do not mix these with the rest
+    for (std::size_t i = 0; i < m_tile_state.size(); ++i) take(i);
+    if (due.empty()) return;
+
+    // What the pool needs, immutable or its own: the snapshot, and the edits in the due tiles.
+    DirtyTiles layout(info.width, info.height, m_tile_size);
+    std::vector<CellRect> rects;
+    rects.reserve(due.size());
+    for (const int i : due) rects.push_back(layout.tileRect(i % m_tiles_x, i / m_tiles_x));
+    const bool edits_shown = m_show_edits && m_display_mode != DisplayMode::Robot;
+    auto editsIn = [&](const EditLayerModel* m) {
+        return edits_shown && m ? editsInTiles(m->layer(), info, rects, m_tile_size, m_tiles_x)
+                                : std::vector<std::vector<CellEdit>>(rects.size());
+    };
+    std::vector<std::vector<CellEdit>> edits = editsIn(m_edits), keepout = editsIn(m_keepout);
+    const auto mode = static_cast<TileMode>(m_display_mode);
+    for (std::size_t b = 0, e = 0; b < due.size(); b = e) {
+        e = std::min(b < in_view ? in_view : due.size(), b + kTilesPerBatch);
+        TileBatch batch;
+        batch.epoch = m_tile_epoch;
+        batch.tiles.assign(due.begin() + static_cast<std::ptrdiff_t>(b),
+                           due.begin() + static_cast<std::ptrdiff_t>(e));
+        for (const int i : batch.tiles)
+            batch.versions.push_back(m_tile_version[static_cast<std::size_t>(i)]);
+        auto job = std::make_shared<TileJob>();
+        auto slice = [&](auto& v) {
+            return std::vector(std::make_move_iterator(v.begin() + static_cast<std::ptrdiff_t>(b)),
+                               std::make_move_iterator(v.begin() + static_cast<std::ptrdiff_t>(e)));
+        };
+        job->rects = slice(rects);
+        job->edits = slice(edits);
+        job->keepout = slice(keepout);
+        auto out = std::make_shared<TileBatch>(std::move(batch));
+        QThreadPool::globalInstance()->start(
+            [snap = m_snapshot, mode, job, out, mailbox = m_mailbox] {
+                for (std::size_t k = 0; k < job->rects.size(); ++k)
+                    out->images.push_back(renderTile(*snap->robot, *snap->merged, job->rects[k],
+                                                     mode, job->edits[k], job->keepout[k]));
+                const std::lock_guard lock(mailbox->mutex);
+                if (TileGridItem* item = mailbox->item)
+                    QMetaObject::invokeMethod(
+                        item, [item, out] { item->takeTileImages(*out); }, Qt::QueuedConnection);
+            });
     }
-    if (more) QMetaObject::invokeMethod(this, &TileGridItem::redraw, Qt::QueuedConnection);
+}
+
+void TileGridItem::takeTileImages(const TileBatch& batch) {
+    if (batch.epoch != m_tile_epoch) return;  // made for another tiling
+    bool any = false;
+    for (std::size_t k = 0; k < batch.tiles.size(); ++k) {
+        const auto i = static_cast<std::size_t>(batch.tiles[k]);
+        if (m_tile_state[i] != TileState::Colouring || m_tile_version[i] != batch.versions[k])
+            continue;  // changed again since: a newer image is due
+        m_tile_image[i] = batch.images[k];
+        m_tile_state[i] = TileState::Ready;
+        any = true;
+    }
+    if (!any) return;
+    // One frame for the view once all its tiles are made (not one per batch: each frame costs a
+    // whole render on a CPU rasteriser); tiles out of view go up as they come.
+    const CellRect v = viewTiles(1);
+    for (int ty = v.y0; ty <= v.y1; ++ty)
+        for (int tx = v.x0; tx <= v.x1; ++tx) {
+            const TileState st = m_tile_state[static_cast<std::size_t>(ty) * m_tiles_x + tx];
+            if (st == TileState::Dirty || st == TileState::Colouring) return;
+        }
+    update();
 }
 
 OverlayShapes TileGridItem::overlayShapes() const {
@@ -731,7 +837,7 @@ OverlayShapes TileGridItem::overlayShapes() const {
 }
 
 QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
-    // Render thread, GUI thread blocked: upload the images made in updatePolish, set the
+    // Render thread, GUI thread blocked: upload the images the pool made (Ready tiles), set the
     // transform, redraw the overlay. Nothing is coloured here.
     auto* root = static_cast<TileGridRootNode*>(old);
     if (!root) {
@@ -755,17 +861,37 @@ QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
     }
     const GridInfo& info = m_snapshot->merged->info();
     DirtyTiles layout(info.width, info.height, m_tile_size);
-    int uploads = 0;
-    for (auto& [i, img] : m_ready) {
-        if (i >= tiles->count()) continue;
-        const CellRect r = layout.tileRect(i % m_tiles_x, i / m_tiles_x);
-        tiles->setTile(window(), i, img, QRectF(r.x0, info.height - r.y1, r.width(), r.height()));
+    // Every ready tile in view (and the ring round it) now, at most kUploadsPerFrame others:
+    // a frame never waits on a whole map's uploads; the rest go in the frames after.
+    int uploads = 0, others = 0;
+    bool more = false;
+    const int count = std::min(tiles->count(), static_cast<int>(m_tile_state.size()));
+    const CellRect view = viewTiles(1);
+    for (int i = 0; i < count; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (m_tile_state[k] != TileState::Ready) continue;
+        const int tx = i % m_tiles_x, ty = i / m_tiles_x;
+        if (tx < view.x0 || tx > view.x1 || ty < view.y0 || ty > view.y1) {
+            if (others == kUploadsPerFrame) {
+                more = true;
+                continue;
+            }
+            ++others;
+        }
+        const CellRect r = layout.tileRect(tx, ty);
+        tiles->setTile(window(), i, m_tile_image[k],
+                       QRectF(r.x0, info.height - r.y1, r.width(), r.height()));
+        m_tile_image[k] = QImage();
+        m_tile_state[k] = TileState::Clean;
         ++uploads;
     }
-    m_ready.clear();
+    if (more)
+        QMetaObject::invokeMethod(
+            this, [this] { update(); }, Qt::QueuedConnection);
     if (uploads) {
         m_tile_uploads += uploads;
         QMetaObject::invokeMethod(this, &TileGridItem::tileUploadsChanged, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(this, &TileGridItem::updatePending, Qt::QueuedConnection);
     }
 
     // Pan and zoom: map units (1 per cell, y down from the top row) to item pixels.

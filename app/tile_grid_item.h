@@ -5,6 +5,8 @@
 #include <QPointer>
 #include <QQuickItem>
 
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -19,8 +21,10 @@ struct OverlayShapes;
 
 // The tile-grid view: draws the snapshot it is given (H, with G for unknown cells) and the edit
 // layer and keepout zone it is given, from texture tiles; pan and zoom are the camera's (shared
-// by views given the same MapCamera). Tile images are coloured on the GUI thread (in
-// updatePolish, only tiles that changed and are in view first); the render thread only uploads.
+// by views given the same MapCamera). Tile images are coloured off the GUI and render threads:
+// updatePolish hands the tiles that changed (those in view first) to a thread pool, with the
+// immutable snapshot and the edits in those tiles; the images come back by a queued call and the
+// render thread only uploads them (updatePaintNode colours nothing).
 // Tools edit the given layers through the engine's dispatcher (edit_dispatch.h); a pose
 // correction is a request (poseCorrectionRequested), not a call into a controller.
 class TileGridItem : public QQuickItem {
@@ -62,8 +66,11 @@ class TileGridItem : public QQuickItem {
     Q_PROPERTY(int cursorValue READ cursorValue NOTIFY cursorChanged)            // H
     Q_PROPERTY(int cursorRobotValue READ cursorRobotValue NOTIFY cursorChanged)  // G
     Q_PROPERTY(int cursorEdit READ cursorEdit NOTIFY cursorChanged)              // U
-    // Tile textures uploaded so far (each one a tile image made on the GUI thread).
+    // Tile textures uploaded so far (each one a tile image coloured in the thread pool).
     Q_PROPERTY(int tileUploads READ tileUploads NOTIFY tileUploadsChanged)
+    // Tiles whose image is due, being coloured, or made and not yet uploaded (0: every tile
+    // drawn shows the map and edits as they are now).
+    Q_PROPERTY(int tilesPending READ tilesPending NOTIFY tilesPendingChanged)
     // The measuring tool's segment (metres, degrees counter-clockwise from +x).
     Q_PROPERTY(bool hasMeasure READ hasMeasure NOTIFY measureChanged)
     Q_PROPERTY(double measureDistance READ measureDistance NOTIFY measureChanged)
@@ -134,6 +141,9 @@ public:
     int cursorRobotValue() const;
     int cursorEdit() const;
     int tileUploads() const { return m_tile_uploads; }
+    int tilesPending() const { return m_tiles_pending; }
+    // Tiles under the item not yet drawn as they are now (for the benchmark's first frame).
+    int tilesPendingInView() const;
     bool hasMeasure() const { return m_measure.has_value(); }
     double measureDistance() const;
     double measureAngle() const;
@@ -180,6 +190,7 @@ signals:
     void mapChanged();
     void cursorChanged();
     void tileUploadsChanged();
+    void tilesPendingChanged();
     void measureChanged();
     // The operator says the robot is at (x, y, theta) in the map frame; it was there at sensor
     // time `stamp` (the time of the map shown).
@@ -204,6 +215,15 @@ private:
     void onCameraChanged();
     void onEditCells(const std::vector<WorldCell>& cells);
     void markAllTilesDirty();
+    void markTileDirty(std::size_t i);
+    // Hands the due tiles to the thread pool (in view first); their images come back in
+    // takeTileImages.
+    void colourDueTiles();
+    // The tiles under the item (inclusive bounds), `ring` tiles more all round.
+    CellRect viewTiles(int ring) const;
+    struct TileBatch;
+    void takeTileImages(const TileBatch& batch);
+    void updatePending();
     void redraw();  // new tiles may be due (polish) and a frame
     void updateCursor(const QPointF& p);
     bool applyToolToCell(CellIndex c);
@@ -239,14 +259,23 @@ private:
     std::optional<std::pair<QPointF, QPointF>> m_measure;  // world points
     mutable std::optional<QRectF> m_known;                 // of m_snapshot
 
-    // Tiles. GUI thread: which tiles need a new image, and the images made for the render thread
-    // to upload (handed over in updatePaintNode, while the GUI thread waits).
+    // Tiles. A tile is Dirty (its image is due), Colouring (in the pool), Ready (its image is
+    // made, for the render thread to upload in updatePaintNode while the GUI thread waits) or
+    // Clean. Each marking dirty bumps the tile's version; an image made for an older version, or
+    // for an older tiling (epoch), is dropped.
+    enum class TileState : char { Clean, Dirty, Colouring, Ready };
     int m_tiles_x = 0, m_tiles_y = 0, m_tile_size = kDefaultTileSize;
-    std::vector<char> m_tile_dirty;
-    std::vector<std::pair<int, QImage>> m_ready;  // tile index, image
-    bool m_new_geometry = true;                   // the tile nodes must be rebuilt
+    std::vector<TileState> m_tile_state;
+    std::vector<std::uint32_t> m_tile_version;
+    std::vector<QImage> m_tile_image;  // Ready tiles' images
+    std::uint64_t m_tile_epoch = 0;
+    bool m_new_geometry = true;  // the tile nodes must be rebuilt
     GridInfo m_tile_geometry;
     int m_tile_uploads = 0;
+    int m_tiles_pending = 0;
+    // Where the pool's images are delivered; cut off when the item goes.
+    struct Mailbox;
+    std::shared_ptr<Mailbox> m_mailbox;
 
     // Interaction.
     bool m_panning = false, m_painting = false, m_erase_modifier = false;

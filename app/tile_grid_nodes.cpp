@@ -68,12 +68,13 @@ void TileLayerNode::setTile(QQuickWindow* window, int index, const QImage& image
         m_images[static_cast<std::size_t>(index)] = image;
         return;
     }
-    QSGTexture* texture = window->createTextureFromImage(image);
-    texture->setFiltering(m_transform ? QSGTexture::Nearest : QSGTexture::Linear);
+    // Opaque: the tiles are drawn without blending.
+    QSGTexture* texture = window->createTextureFromImage(image, QQuickWindow::TextureIsOpaque);
+    texture->setFiltering(QSGTexture::Nearest);
     QSGSimpleTextureNode*& tile = m_tiles[static_cast<std::size_t>(index)];
     if (!tile) {
         tile = makeTextureNode(texture);
-        tile->setFiltering(m_transform ? QSGTexture::Nearest : QSGTexture::Linear);
+        tile->setFiltering(QSGTexture::Nearest);
         m_parent->appendChildNode(tile);
     } else {
         replaceTexture(tile, texture);

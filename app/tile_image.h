@@ -3,6 +3,9 @@
 #include <QColor>
 #include <QImage>
 
+#include <span>
+#include <vector>
+
 #include "grid/tiled_grid.h"
 #include "merge/edit_layer.h"
 
@@ -53,6 +56,26 @@ constexpr QRgb modeColour(TileMode mode, int g, int h, int u) {
     return 0xff000000u | (fade((c >> 16) & 0xff) << 16) | (fade((c >> 8) & 0xff) << 8) |
            fade(c & 0xff);
 }
+
+// One edited cell of a tile: grid cell and edit value u.
+struct CellEdit {
+    CellIndex cell;
+    std::int8_t value = 0;
+};
+
+// The image of cells `rect` of the map in `mode`, from G and H and the edits and keepout cells
+// that lie in `rect` (grid cells; keepout values are not looked at). Pure: safe on any thread while
+// the grids are not changed (a snapshot's grids never are).
+QImage renderTile(const TiledGrid& robot, const TiledGrid& merged, const CellRect& rect,
+                  TileMode mode, std::span<const CellEdit> edits,
+                  std::span<const CellEdit> keepout);
+
+// The edits of `layer` that lie in each of `rects` (grid cells of `info`; disjoint tiles of a
+// tiling of side `tile_size`, at most `tiles_x` across): out[k] for rects[k]. One pass over the
+// layer when it is smaller than the rectangles, a look-up per cell otherwise.
+std::vector<std::vector<CellEdit>> editsInTiles(const EditLayer& layer, const GridInfo& info,
+                                                std::span<const CellRect> rects, int tile_size,
+                                                int tiles_x);
 
 // The image of cells `rect` of the map (top image row = highest grid row), coloured by
 // cellColour from G, H and the edit layer, keepout cells tinted. G and H share one geometry;

@@ -220,6 +220,8 @@ ApplicationWindow {
         editLayer: sessionController.editLayer
         keepoutLayer: sessionController.keepoutLayer
         focus: true
+        // Esc on the map: the paper's key for Delete tile, the same action as its shortcut D.
+        Keys.onEscapePressed: appActions.deleteTool.trigger()
         displayMode: window.viewMode === SessionController.Robot ? TileGridItem.Robot
                      : window.viewMode === SessionController.Difference ? TileGridItem.Difference : TileGridItem.Merged
 

@@ -1,5 +1,6 @@
-// Frame time of the tile grid on a 4000 x 4000 cell map while panning (and while the map keeps
-// changing a few tiles at a time, as during live mapping). Run in a real window:
+// Frame time of the tile grid on a 4000 x 4000 cell map: the first frame that shows the whole
+// view once the map is given, then while panning (and while the map keeps changing a few tiles
+// at a time, as during live mapping). Run in a real window:
 //   xvfb-run -a -s "-screen 0 1600x1000x24" build/tests/bench/bench_tile_grid [frames]
 #include <QElapsedTimer>
 #include <QGuiApplication>
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -32,6 +34,13 @@ std::shared_ptr<OccupancyGrid> makeBigMap(int n) {
                 wall && !door ? 100 : static_cast<std::int8_t>((x * 7 + y) % 20);
         }
     return g;
+}
+
+// CPU time of the calling thread.
+double threadCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
 }
 
 struct Stats {
@@ -70,20 +79,45 @@ int main(int argc, char** argv) {
     snap->trajectory = std::make_shared<const std::vector<TimedPose>>();
     snap->map_updates = 1;
 
-    QElapsedTimer clock;
+    // Phase 1: the window comes up empty (GL context, shaders: the app's window is up before a
+    // map arrives). Phase 2, timed from the moment the map is given: frames until every tile in
+    // view is drawn (tiles are coloured in the thread pool, so frames go on meanwhile).
+    QElapsedTimer clock, since_show;
     std::vector<double> pan_ms, live_ms;
-    double first_frame_ms = 0;
-    int first_frame_uploads = 0;
-    int frame = 0;
+    double startup_ms = 0, first_tiles_ms = 0, first_frame_ms = 0;
+    // CPU time over the first frame: the whole process (pool included) and this thread (which
+    // renders too, with the basic render loop). On a loaded machine these, not the wall time,
+    // say what the frame costs.
+    double cpu_at_map = 0, thread_at_map = 0, first_frame_cpu_ms = 0, first_frame_thread_ms = 0;
+    int first_frame_uploads = 0, first_frame_index = 0;
+    int frame = -1;  // the empty window's frame
     double last = 0;
     std::mt19937 rng(1);
     std::size_t updates = 1;
-    bool presented = false;
+    bool shown = false;
 
     QObject::connect(&window, &QQuickWindow::frameSwapped, &app, [&] {
         const double now = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
-        if (frame == 0) {
+        if (frame < 0) {
+            startup_ms = static_cast<double>(since_show.nsecsElapsed()) * 1e-6;
+            frame = 0;
+            clock.start();
+            cpu_at_map = processCpuSeconds();
+            thread_at_map = threadCpuSeconds();
+            grid->setSnapshot(MapSnapshotRef(snap));
+            grid->setViewScale(1.0);  // 1 px per cell: the whole 1280 x 800 view is busy
+            return;
+        }
+        if (!shown) {
+            if (first_tiles_ms == 0 && grid->tileUploads() > 0) first_tiles_ms = now;
+            if (grid->tilesPendingInView() > 0) {
+                ++first_frame_index;  // a frame with part of the view (the item asks for more)
+                return;
+            }
+            shown = true;
             first_frame_ms = now;
+            first_frame_cpu_ms = (processCpuSeconds() - cpu_at_map) * 1e3;
+            first_frame_thread_ms = (threadCpuSeconds() - thread_at_map) * 1e3;
             first_frame_uploads = grid->tileUploads();
         } else if (frame <= frames) {
             (frame <= frames / 2 ? pan_ms : live_ms).push_back(now - last);
@@ -111,21 +145,29 @@ int main(int argc, char** argv) {
         }
     });
 
+    since_show.start();
     window.show();
-    clock.start();
-    grid->setSnapshot(MapSnapshotRef(snap));
-    presented = true;
-    grid->setViewScale(1.0);  // 1 px per cell: the whole 1280 x 800 view is busy with cells
     app.exec();
-    (void)presented;
 
     const Stats p = stats(pan_ms), l = stats(live_ms);
     std::printf("tile grid, %d x %d cells, 1280 x 800 view, scene graph: %s\n", n, n,
                 window.rendererInterface()->graphicsApi() == QSGRendererInterface::Software
                     ? "software"
                     : "rhi");
-    std::printf("first frame (%d of 256 tiles coloured and uploaded): %.1f ms\n",
-                first_frame_uploads, first_frame_ms);
+    std::printf("window start-up (empty frame, before the map): %.1f ms\n", startup_ms);
+    std::printf("map given -> first tiles drawn: %.1f ms\n", first_tiles_ms);
+    std::printf(
+        "first frame (map given -> every tile in view drawn, %d frames before; %d of 256 "
+        "tiles uploaded): %.1f ms\n",
+        first_frame_index, first_frame_uploads, first_frame_ms);
+    std::printf(
+        "  CPU time over it: %.1f ms in all (thread pool included), %.1f ms on the GUI and "
+        "render thread\n",
+        first_frame_cpu_ms, first_frame_thread_ms);
+    std::printf(
+        "show -> map drawn (as the rows before 2026-12-18 measured, the window start-up "
+        "included): %.1f ms\n",
+        startup_ms + first_frame_ms);
     std::printf("panning:            %zu frames, mean %.2f ms, p50 %.2f, p95 %.2f, max %.2f ms\n",
                 pan_ms.size(), p.mean, p.p50, p.p95, p.max);
     std::printf("panning + live map: %zu frames, mean %.2f ms, p50 %.2f, p95 %.2f, max %.2f ms\n",

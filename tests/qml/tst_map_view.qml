@@ -59,11 +59,18 @@ Item {
             grid.showEdits = true;
             grid.displayMode = TileGridItem.Merged;
             grid.fitMap();
-            waitForRendering(grid);
+            settle(robotPane);
+            settle(grid);
         }
 
+        // Every tile of `pane` drawn as its map and edits are now (tiles are coloured in a
+        // thread pool and arrive a few frames later).
+        function settle(pane) {
+            tryCompare(pane, "tilesPending", 0, 5000);  // grabImage renders what is synced
+        }
         // The colour drawn at the centre of cell c of `pane`.
         function colourAt(pane, c) {
+            settle(pane);
             const p = pane.itemPointOfCell(c.x, c.y);
             const img = grabImage(pane);
             return img.pixel(Math.floor(p.x), Math.floor(p.y));
@@ -129,7 +136,8 @@ Item {
         function test_sideBySidePanesAligned() {
             mouseWheel(grid, 123, 77, 0, 240);
             grid.panBy(31, -17);
-            waitForRendering(grid);
+            settle(robotPane);
+            settle(grid);
             compare(robotPane.scale, grid.scale);
             const a = grabImage(robotPane), b = grabImage(grid);
             let compared = 0;
@@ -154,7 +162,7 @@ Item {
             waitForRendering(grid);
             mouseWheel(grid, p.x, p.y, 0, 360);  // 5 * 1.25^3 = 9.8 px per cell
             verify(grid.gridLinesVisible);
-            waitForRendering(grid);
+            settle(grid);
             // A free cell's border is drawn darker than its centre.
             const q = grid.itemPointOfCell(freeCell.x, freeCell.y);
             const img = grabImage(grid);
@@ -180,7 +188,7 @@ Item {
             fuzzyCompare(k.height, 120 * 0.05, 1e-9);
             grid.fitMap();
             fuzzyCompare(grid.scale, 400 / 200, 1e-9);  // 200 known cells across 400 px
-            waitForRendering(grid);
+            settle(grid);
             // The view's left and right edges lie on the known area's walls, not in grey padding.
             const img = grabImage(grid);
             verify(sameColour(img.pixel(1, 200), MapPalette.occupied));
@@ -199,7 +207,7 @@ Item {
             grid.zoomAt(0.39 / grid.scale, 0, 0);
             grid.viewX = 0;
             grid.viewY = 0;  // the whole grid in view
-            tryVerify(() => { waitForRendering(grid); const n = grid.tileUploads; wait(50); return grid.tileUploads === n; }, 5000);
+            settle(grid);
             const before = grid.tileUploads;
             grid.snapshot = maps.withCell(big, 300, 300, 100);  // one cell of tile (1, 1)
             waitForRendering(grid);
@@ -209,6 +217,7 @@ Item {
             grid.applyToolAt(grid.itemPointOfCell(700, 700).x, grid.itemPointOfCell(700, 700).y);
             waitForRendering(grid);
             tryCompare(grid, "tileUploads", before + 2, 2000);
+            settle(grid);
             wait(100);
             compare(grid.tileUploads, before + 2);
         }
@@ -242,18 +251,18 @@ Item {
             compare(session.editLayer.count, 0);  // measuring never edits
         }
 
-        function test_toolKeys() {
+        // The grid has no tool keys of its own: a tool's key is its action's shortcut
+        // (AppActions.qml; tst_tools.qml presses them). Here, without actions, a letter leaves
+        // the tool alone while the view keys still work.
+        function test_noToolKeysOfItsOwn() {
             grid.forceActiveFocus();
-            const keys = [[Qt.Key_U, TileGridItem.Unknown], [Qt.Key_M, TileGridItem.Measure],
-                          [Qt.Key_A, TileGridItem.Add], [Qt.Key_D, TileGridItem.Delete],
-                          [Qt.Key_L, TileGridItem.Line], [Qt.Key_R, TileGridItem.Rect],
-                          [Qt.Key_E, TileGridItem.Erase], [Qt.Key_V, TileGridItem.Revert],
-                          [Qt.Key_K, TileGridItem.Keepout], [Qt.Key_P, TileGridItem.Pose],
-                          [Qt.Key_H, TileGridItem.Pan]];
-            for (const [k, t] of keys) {
+            grid.tool = TileGridItem.Add;
+            for (const k of [Qt.Key_U, Qt.Key_M, Qt.Key_D, Qt.Key_L, Qt.Key_H, Qt.Key_Escape])
                 keyClick(k);
-                compare(grid.tool, t);
-            }
+            compare(grid.tool, TileGridItem.Add);
+            const x0 = grid.viewX;
+            keyClick(Qt.Key_Right);
+            verify(grid.viewX > x0);
         }
 
         function test_poseIsARequest() {
