@@ -8,8 +8,9 @@ import Augmap.Core
 ApplicationWindow {
     id: window
     objectName: "mainWindow"
-    width: 1280
-    height: 860
+    // No taller or wider than the screen (a 1280 x 800 screen showed no status bar at 860).
+    width: Math.min(1280, Screen.desktopAvailableWidth)
+    height: Math.min(860, Screen.desktopAvailableHeight)
     visible: true
     color: "#546e7a"  // outside the map: clearly not a map colour
     // "*" marks edits not saved in a session file, as editors do.

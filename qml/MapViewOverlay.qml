@@ -8,17 +8,22 @@ Item {
     required property TileGridItem grid
     anchors.fill: parent
 
+    // Top right: the pane's name label (side by side) has the top-left corner.
     LayerToggles {
+        id: toggles
+        objectName: "layerToggles"
         grid: overlay.grid
-        anchors.horizontalCenter: parent.horizontalCenter
+        anchors.right: parent.right
         anchors.top: parent.top
-        anchors.topMargin: 6
+        anchors.rightMargin: 6
+        // A pane too narrow for both: the toggles go below the name label.
+        anchors.topMargin: overlay.width < implicitWidth + 180 ? 44 : 6
     }
     MeasureReadout {
         grid: overlay.grid
         anchors.horizontalCenter: parent.horizontalCenter
-        anchors.top: parent.top
-        anchors.topMargin: 48
+        anchors.top: toggles.bottom
+        anchors.topMargin: 6
     }
     ScaleBar {
         objectName: "scaleBar"

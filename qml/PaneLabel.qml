@@ -3,6 +3,7 @@ import QtQuick.Controls
 
 // The name of a map pane (side-by-side view): white on a dark plate, readable on any map colour.
 Label {
+    objectName: "paneLabel"
     anchors.left: parent.left
     anchors.top: parent.top
     anchors.margins: 6

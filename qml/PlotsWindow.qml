@@ -13,7 +13,12 @@ Window {
     required property int particles
     title: qsTr("augmap — plots")
     width: 720
-    height: 640
+    height: 680
+
+    // Axis labels are never elided: Qt Charts lays out a hidden window's axes at zero size and
+    // kept "..." for every time label after the window opened (seen under Xvfb). The charts share
+    // one time axis title (below them) and name their quantity in the chart title: axis titles
+    // did not fit beside plots a fifth of the window high ("eve...", "...").
 
     // Points already copied into the charts.
     property int copied: 0
@@ -56,19 +61,21 @@ Window {
             Layout.fillHeight: true
             title: qsTr("Effective sample size Neff (of %1 particles)").arg(plots.particles)
             legend.visible: false
+            margins { top: 2; bottom: 2; left: 4; right: 12 }
             antialiasing: true
-            ValueAxis { id: timeAxis; min: 0; max: 10; titleText: qsTr("sensor time (s)") }
-            ValueAxis { id: neffAxis; min: 0; max: Math.max(1, plots.particles) }
+            ValueAxis { truncateLabels: false; id: timeAxis; min: 0; max: 10 }
+            ValueAxis { truncateLabels: false; id: neffAxis; min: 0; max: Math.max(1, plots.particles) }
             LineSeries { id: neffSeries; name: "Neff"; axisX: timeAxis; axisY: neffAxis }
         }
         ChartView {
             objectName: "resampleChart"
             Layout.fillWidth: true
             Layout.fillHeight: true
-            title: qsTr("Resampling events")
+            title: qsTr("Resampling events (count so far)")
             legend.visible: false
-            ValueAxis { id: resampleTime; min: 0; max: timeAxis.max; titleText: qsTr("sensor time (s)") }
-            ValueAxis { id: resampleAxis; min: 0; max: 5; titleText: qsTr("events so far") }
+            margins { top: 2; bottom: 2; left: 4; right: 12 }
+            ValueAxis { truncateLabels: false; id: resampleTime; min: 0; max: timeAxis.max }
+            ValueAxis { truncateLabels: false; id: resampleAxis; min: 0; max: 5 }
             ScatterSeries { id: resampleSeries; name: qsTr("resampling"); markerSize: 7; axisX: resampleTime; axisY: resampleAxis }
         }
         ChartView {
@@ -77,9 +84,10 @@ Window {
             Layout.fillHeight: true
             title: qsTr("Scan-match score")
             legend.visible: false
+            margins { top: 2; bottom: 2; left: 4; right: 12 }
             antialiasing: true
-            ValueAxis { id: matchTime; min: 0; max: timeAxis.max; titleText: qsTr("sensor time (s)") }
-            ValueAxis { id: matchAxis; min: 0; max: 10 }
+            ValueAxis { truncateLabels: false; id: matchTime; min: 0; max: timeAxis.max }
+            ValueAxis { truncateLabels: false; id: matchAxis; min: 0; max: 10 }
             LineSeries { id: matchSeries; name: qsTr("score"); axisX: matchTime; axisY: matchAxis }
         }
         ChartView {
@@ -89,10 +97,17 @@ Window {
             Layout.fillHeight: true
             title: qsTr("F1 of the merged map against the ground truth")
             legend.visible: false
+            margins { top: 2; bottom: 2; left: 4; right: 12 }
             antialiasing: true
-            ValueAxis { id: f1Time; min: 0; max: timeAxis.max; titleText: qsTr("sensor time (s)") }
-            ValueAxis { id: f1Axis; min: 0; max: 1 }
+            ValueAxis { truncateLabels: false; id: f1Time; min: 0; max: timeAxis.max }
+            ValueAxis { truncateLabels: false; id: f1Axis; min: 0; max: 1 }
             LineSeries { id: f1Series; name: "F1"; axisX: f1Time; axisY: f1Axis }
+        }
+        Label {
+            objectName: "timeAxisTitle"
+            Layout.alignment: Qt.AlignHCenter
+            Layout.bottomMargin: 6
+            text: qsTr("sensor time (s)")
         }
     }
 }

@@ -1,5 +1,6 @@
 import QtQuick
 import QtTest
+import Augmap.Core
 
 // Loads the real Main.qml offscreen and clicks through Acquire / add / Send.
 Item {
@@ -59,6 +60,30 @@ Item {
             tryVerify(() => label.text.indexOf("Cell " + p.c.x + ", " + p.c.y + " ") >= 0, 3000, label.text);
             root.window.close();
             root.window.destroy();
+        }
+
+        // Side by side, the merged pane's name is not covered by the layer toggles, and the
+        // window fits the screen (at 860 px on an 800 px screen the status bar was cut off).
+        function test_sideBySideLabelsAndWindowFit() {
+            const component = Qt.createComponent("qrc:/qt/qml/Augmap/Ui/Main.qml");
+            const w = component.createObject(null, {startupMapper: "odometry", autoStart: false});
+            verify(w);
+            verify(w.height <= Math.max(w.screen.desktopAvailableHeight, 1), "height " + w.height);
+            verify(w.width <= Math.max(w.screen.desktopAvailableWidth, 1), "width " + w.width);
+            for (const width of [1280, 900]) {
+            w.width = width;
+            w.session.viewMode = SessionController.SideBySide;
+            const grid = w.grid;
+            const label = findChild(grid, "paneLabel"), toggles = findChild(grid, "layerToggles");
+            verify(label && toggles);
+            tryVerify(() => label.visible && toggles.visible && label.width > 0 && toggles.width > 0);
+            const a = label.mapToItem(w.contentItem, 0, 0), b = toggles.mapToItem(w.contentItem, 0, 0);
+            const apart = a.x + label.width <= b.x || b.x + toggles.width <= a.x
+                          || a.y + label.height <= b.y || b.y + toggles.height <= a.y;
+            verify(apart, width + " px: label " + a.x + "+" + label.width + " toggles " + b.x + "+" + toggles.width);
+            }
+            w.close();
+            w.destroy();
         }
     }
 }
