@@ -23,6 +23,8 @@ namespace {
 constexpr std::size_t kTilesPerBatch = 8;
 // Tiles out of view uploaded per frame (those in view all at once).
 constexpr int kUploadsPerFrame = 8;
+// Batches of tiles out of view in the pool at a time.
+constexpr int kPrefetchBatches = 2;
 
 // What one pool task colours: tile rectangles and the edits and keepout cells in each.
 struct TileJob {
@@ -64,6 +66,7 @@ struct TileGridItem::Mailbox {
 // Images coloured by one pool task: tile index, the tile's version when it was handed out.
 struct TileGridItem::TileBatch {
     std::uint64_t epoch = 0;
+    bool prefetch = false;  // tiles out of view
     std::vector<int> tiles;
     std::vector<std::uint32_t> versions;
     std::vector<QImage> images;
@@ -678,7 +681,19 @@ void TileGridItem::colourDueTiles() {
     for (int ty = vy0; ty <= vy1; ++ty)
         for (int tx = vx0; tx <= vx1; ++tx) take(static_cast<std::size_t>(ty) * m_tiles_x + tx);
     const std::size_t in_view = due.size();  // batches do not mix these with the rest
-    for (std::size_t i = 0; i < m_tile_state.size(); ++i) take(i);
+    // The rest only once the view is drawn, and a few batches at a time: colouring the whole map
+    // at once took both cores from the frame that shows the view.
+    bool view_drawn = true;
+    for (int ty = vy0; ty <= vy1 && view_drawn; ++ty)
+        for (int tx = vx0; tx <= vx1 && view_drawn; ++tx)
+            view_drawn =
+                m_tile_state[static_cast<std::size_t>(ty) * m_tiles_x + tx] == TileState::Clean;
+    const std::size_t room =
+        view_drawn
+            ? static_cast<std::size_t>(std::max(0, kPrefetchBatches - m_prefetch_in_flight)) *
+                  kTilesPerBatch
+            : 0;
+    for (std::size_t i = 0; i < m_tile_state.size() && due.size() < in_view + room; ++i) take(i);
     if (due.empty()) return;
 
     // What the pool needs, immutable or its own: the snapshot, and the edits in the due tiles.
@@ -697,6 +712,8 @@ void TileGridItem::colourDueTiles() {
         e = std::min(b < in_view ? in_view : due.size(), b + kTilesPerBatch);
         TileBatch batch;
         batch.epoch = m_tile_epoch;
+        batch.prefetch = b >= in_view;
+        m_prefetch_in_flight += batch.prefetch;
         batch.tiles.assign(due.begin() + static_cast<std::ptrdiff_t>(b),
                            due.begin() + static_cast<std::ptrdiff_t>(e));
         for (const int i : batch.tiles)
@@ -724,6 +741,10 @@ void TileGridItem::colourDueTiles() {
 }
 
 void TileGridItem::takeTileImages(const TileBatch& batch) {
+    if (batch.prefetch) {
+        --m_prefetch_in_flight;
+        QMetaObject::invokeMethod(this, &TileGridItem::colourDueTiles, Qt::QueuedConnection);
+    }
     if (batch.epoch != m_tile_epoch) return;  // made for another tiling
     bool any = false;
     for (std::size_t k = 0; k < batch.tiles.size(); ++k) {
@@ -891,7 +912,9 @@ QSGNode* TileGridItem::updatePaintNode(QSGNode* old, UpdatePaintNodeData*) {
     if (uploads) {
         m_tile_uploads += uploads;
         QMetaObject::invokeMethod(this, &TileGridItem::tileUploadsChanged, Qt::QueuedConnection);
-        QMetaObject::invokeMethod(this, &TileGridItem::updatePending, Qt::QueuedConnection);
+        // Then the next tiles out of view (those wait until the view is drawn).
+        QMetaObject::invokeMethod(
+            this, [this] { updatePending(), colourDueTiles(); }, Qt::QueuedConnection);
     }
 
     // Pan and zoom: map units (1 per cell, y down from the top row) to item pixels.

@@ -22,8 +22,9 @@ struct OverlayShapes;
 // The tile-grid view: draws the snapshot it is given (H, with G for unknown cells) and the edit
 // layer and keepout zone it is given, from texture tiles; pan and zoom are the camera's (shared
 // by views given the same MapCamera). Tile images are coloured off the GUI and render threads:
-// updatePolish hands the tiles that changed (those in view first) to a thread pool, with the
-// immutable snapshot and the edits in those tiles; the images come back by a queued call and the
+// updatePolish hands the tiles that changed in view to a thread pool, with the immutable
+// snapshot and the edits in those tiles (the rest follow, a few batches at a time, once the view
+// is drawn); the images come back by a queued call and the
 // render thread only uploads them (updatePaintNode colours nothing).
 // Tools edit the given layers through the engine's dispatcher (edit_dispatch.h); a pose
 // correction is a request (poseCorrectionRequested), not a call into a controller.
@@ -273,6 +274,7 @@ private:
     GridInfo m_tile_geometry;
     int m_tile_uploads = 0;
     int m_tiles_pending = 0;
+    int m_prefetch_in_flight = 0;  // batches of tiles out of view in the pool
     // Where the pool's images are delivered; cut off when the item goes.
     struct Mailbox;
     std::shared_ptr<Mailbox> m_mailbox;
