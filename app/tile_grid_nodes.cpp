@@ -68,8 +68,9 @@ void TileLayerNode::setTile(QQuickWindow* window, int index, const QImage& image
         m_images[static_cast<std::size_t>(index)] = image;
         return;
     }
-    // Opaque: the tiles are drawn without blending.
-    QSGTexture* texture = window->createTextureFromImage(image, QQuickWindow::TextureIsOpaque);
+    // Not QQuickWindow::TextureIsOpaque: with it the RHI renderer drew the translucent grid lines
+    // of the overlay nowhere over the tiles (tst_map_view test_gridLinesAfterWheelZoom under xcb).
+    QSGTexture* texture = window->createTextureFromImage(image);
     texture->setFiltering(QSGTexture::Nearest);
     QSGSimpleTextureNode*& tile = m_tiles[static_cast<std::size_t>(index)];
     if (!tile) {
