@@ -68,12 +68,14 @@ void TileLayerNode::setTile(QQuickWindow* window, int index, const QImage& image
         m_images[static_cast<std::size_t>(index)] = image;
         return;
     }
+    // Not QQuickWindow::TextureIsOpaque: with it the RHI renderer drew the translucent grid lines
+    // of the overlay nowhere over the tiles (tst_map_view test_gridLinesAfterWheelZoom under xcb).
     QSGTexture* texture = window->createTextureFromImage(image);
-    texture->setFiltering(m_transform ? QSGTexture::Nearest : QSGTexture::Linear);
+    texture->setFiltering(QSGTexture::Nearest);
     QSGSimpleTextureNode*& tile = m_tiles[static_cast<std::size_t>(index)];
     if (!tile) {
         tile = makeTextureNode(texture);
-        tile->setFiltering(m_transform ? QSGTexture::Nearest : QSGTexture::Linear);
+        tile->setFiltering(QSGTexture::Nearest);
         m_parent->appendChildNode(tile);
     } else {
         replaceTexture(tile, texture);
