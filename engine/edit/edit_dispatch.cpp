@@ -95,6 +95,7 @@ std::vector<EditChange> actionChanges(const EditAction& a, GridView robot, const
         case EditTool::Tile:
             return tileDiscChanges(robot, transformed(t, a.at), a.radius, a.value, current);
         case EditTool::Pose:
+        case EditTool::Closure:
             break;
     }
     return {};

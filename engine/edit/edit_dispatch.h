@@ -18,8 +18,9 @@ namespace augmap {
 // zone, forced unknown); Erase frees the robot's obstacles in a region and drops my additions
 // there; Revert drops my edits in a region; Tile is the single-tile add (value 100) / delete
 // (value -100) on each cell of a disc of `radius` (0: the one cell at `at`); Pose is a pose
-// correction (no cell changes).
-enum class EditTool { Line, Rect, Brush, Erase, Revert, Tile, Pose };
+// correction (no cell changes); Closure is the operator's loop closure (graph mapper: the robot's
+// latest path pose belongs at `pose`; no cell changes).
+enum class EditTool { Line, Rect, Brush, Erase, Revert, Tile, Pose, Closure };
 
 // One operator action, in some frame (see actionChanges' `to_map`).
 struct EditAction {
@@ -34,7 +35,7 @@ struct EditAction {
     double radius = 0.0;             // brush, tile, region Disc
     double width = 0.0;              // line; 0: one cell
     bool filled = true;              // rect
-    Pose2D pose;                     // pose (theta in radians)
+    Pose2D pose;                     // pose, closure (theta in radians)
 };
 
 // The cell changes `action` makes on robot map `robot` (G; its grid picks the cells) given the

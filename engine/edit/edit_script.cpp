@@ -124,11 +124,11 @@ EditTool toolNamed(const Reader& r, const std::string& name) {
     static const std::pair<const char*, EditTool> kTools[] = {
         {"line", EditTool::Line},   {"rect", EditTool::Rect},     {"brush", EditTool::Brush},
         {"erase", EditTool::Erase}, {"revert", EditTool::Revert}, {"tile", EditTool::Tile},
-        {"pose", EditTool::Pose}};
+        {"pose", EditTool::Pose},   {"closure", EditTool::Closure}};
     for (const auto& [n, t] : kTools)
         if (name == n) return t;
     r.fail("tool", "unknown tool \"" + name +
-                       "\" (expected line, rect, brush, erase, revert, tile or pose)");
+                       "\" (expected line, rect, brush, erase, revert, tile, pose or closure)");
 }
 
 void readRegion(const Reader& r, EditAction& a) {
@@ -188,7 +188,8 @@ EditAction parseAction(const json& v, const std::string& file, std::size_t index
             a.at = r.point("at");
             a.value = r.value("value", false);
             break;
-        case EditTool::Pose: {
+        case EditTool::Pose:
+        case EditTool::Closure: {
             const json& p = r.get("pose");
             if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
                 !p[2].is_number())
@@ -260,6 +261,13 @@ std::size_t EditScriptPlayer::applyDue(MappingPipeline& pipeline, const Occupanc
         const EditAction& a = m_script.actions[m_next];
         if (a.tool == EditTool::Pose) {
             pipeline.resetPose(m_to_map.compose(a.pose));
+        } else if (a.tool == EditTool::Closure) {
+            // The app's Closure tool: the latest path pose dragged onto `pose` (the request the
+            // app's worker makes, MappingPipeline::addManualClosure with the picked pose).
+            const std::vector<TimedPose> path = pipeline.mapper().trajectory();
+            if (!path.empty())
+                pipeline.addManualClosure(path.back().stamp, path.back().pose,
+                                          m_to_map.compose(a.pose));
         } else {
             if (!robot) break;
             const double res = robot->info().resolution;

@@ -33,11 +33,14 @@ public:
 //      {"t": ..., "tool": "erase", REGION},
 //      {"t": ..., "tool": "revert", REGION},
 //      {"t": ..., "tool": "tile", "at": [x,y], "value": "occupied" | "free"},
-//      {"t": ..., "tool": "pose", "pose": [x, y, theta_deg]}]}
+//      {"t": ..., "tool": "pose", "pose": [x, y, theta_deg]},
+//      {"t": ..., "tool": "closure", "pose": [x, y, theta_deg]}]}
 //   V is "occupied" (default), "free" or "none" (drops the edit); width defaults to one cell,
 //   filled to true. REGION is "min"/"max" (a rectangle), "polygon": [[x,y], ...] or
 //   "at"/"radius" (a disc). "tile" acts like the app's single-tile add / delete; "pose" is a
-//   pose correction (the filter re-seeds at that pose).
+//   pose correction (the filter re-seeds at that pose; the graph mapper takes it as a prior);
+//   "closure" is the app's Closure tool on the latest path pose: it belongs at "pose" (graph
+//   mapper: a loop closure, the graph re-optimised; other mappers ignore it).
 // t is sensor time in seconds since the run's first laser scan. Coordinates are in the
 // simulated world's frame ("world"; for a recorded log, whose world frame is unknown, the map
 // frame) or in the mapper's map frame ("map": the robot's pose at the first scan at the origin).

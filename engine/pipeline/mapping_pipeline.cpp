@@ -103,6 +103,19 @@ std::optional<int> MappingPipeline::addManualClosure(double scan_stamp, const Po
     return id;
 }
 
+std::optional<int> MappingPipeline::addManualClosure(double scan_stamp, const Pose2D& picked,
+                                                     const Pose2D& world) {
+    auto* g = dynamic_cast<GraphMapper*>(m_mapper.get());
+    if (!g) return std::nullopt;
+    const std::optional<std::size_t> node = g->nodeAt(scan_stamp);
+    if (!node) return std::nullopt;
+    const Pose2D node_pose = g->graph().pose(*node);
+    const Pose2D target = world.compose(picked.inverse()).compose(node_pose);
+    std::optional<int> id = g->addManualClosure(*node, target);
+    if (id) m_maps_touched = true;
+    return id;
+}
+
 bool MappingPipeline::setClosureEnabled(int id, bool enabled) {
     auto* g = dynamic_cast<GraphMapper*>(m_mapper.get());
     if (!g || !g->setClosureEnabled(id, enabled)) return false;

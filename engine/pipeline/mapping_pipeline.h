@@ -90,6 +90,12 @@ public:
     // `scan_stamp` belongs at `world` (map frame). Returns the closure's id; nullopt when the
     // mapper is not a graph mapper or there is nothing to tie the node to.
     std::optional<int> addManualClosure(double scan_stamp, const Pose2D& world);
+    // The operator's drag (the view's tool, an edit script's "closure" action): the path pose
+    // `picked` (the trajectory at `scan_stamp`) belongs at `world`. The node nearest in time is
+    // moved by the same rigid motion (world (+) picked^-1), so a pick between two nodes moves the
+    // node it is tied to by what the operator dragged.
+    std::optional<int> addManualClosure(double scan_stamp, const Pose2D& picked,
+                                        const Pose2D& world);
     // Removes (enabled = false) or restores a closure, automatic or manual: the undo of both.
     // False when the mapper is not a graph mapper or the id is unknown.
     bool setClosureEnabled(int id, bool enabled);

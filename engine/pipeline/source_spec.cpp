@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 
@@ -54,27 +55,50 @@ std::vector<std::string> defaultScenarioDirs(const std::string& executable_dir) 
 }
 
 namespace {
-constexpr std::pair<SourceSpec::MapperKind, const char*> kMapperNames[] = {
-    {SourceSpec::MapperKind::ParticleFilter, "rbpf"},
-    {SourceSpec::MapperKind::Odometry, "odometry"},
-    {SourceSpec::MapperKind::Graph, "graph"},
+struct MapperKindEntry {
+    SourceSpec::MapperKind kind;
+    const char* name;   // command lines, files, ROS parameters
+    const char* label;  // for the operator
+};
+constexpr MapperKindEntry kMapperNames[] = {
+    {SourceSpec::MapperKind::ParticleFilter, "rbpf", "particle filter"},
+    {SourceSpec::MapperKind::Odometry, "odometry", "odometry only"},
+    {SourceSpec::MapperKind::Graph, "graph", "pose graph"},
 };
 }  // namespace
 
 std::string mapperKindName(SourceSpec::MapperKind kind) {
-    for (const auto& [k, n] : kMapperNames)
-        if (k == kind) return n;
+    for (const MapperKindEntry& e : kMapperNames)
+        if (e.kind == kind) return e.name;
     return "rbpf";
 }
 
+std::string mapperKindLabel(SourceSpec::MapperKind kind) {
+    for (const MapperKindEntry& e : kMapperNames)
+        if (e.kind == kind) return e.label;
+    return kMapperNames[0].label;
+}
+
+std::vector<SourceSpec::MapperKind> mapperKinds() {
+    std::vector<SourceSpec::MapperKind> kinds;
+    for (const MapperKindEntry& e : kMapperNames) kinds.push_back(e.kind);
+    return kinds;
+}
+
 std::optional<SourceSpec::MapperKind> mapperKindFromName(std::string_view name) {
-    for (const auto& [k, n] : kMapperNames)
-        if (name == n) return k;
+    for (const MapperKindEntry& e : kMapperNames)
+        if (name == e.name) return e.kind;
     return std::nullopt;
 }
 
 std::string mapperKindNames() {
-    return "rbpf, odometry or graph";
+    std::string out;
+    const std::size_t n = std::size(kMapperNames);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i > 0) out += i + 1 == n ? " or " : ", ";
+        out += kMapperNames[i].name;
+    }
+    return out;
 }
 
 void validateMapperParams(SourceSpec::MapperKind kind,

@@ -49,6 +49,10 @@ using SourceSpecPtr = std::shared_ptr<const SourceSpec>;
 
 // The one place mapper kinds meet their names: "rbpf", "odometry", "graph".
 std::string mapperKindName(SourceSpec::MapperKind kind);
+// The kind's name for the operator: "particle filter", "odometry only", "pose graph".
+std::string mapperKindLabel(SourceSpec::MapperKind kind);
+// Every mapper kind, the default (rbpf) first.
+std::vector<SourceSpec::MapperKind> mapperKinds();
 // The kind named `name`, or nullopt for an unknown name.
 std::optional<SourceSpec::MapperKind> mapperKindFromName(std::string_view name);
 // "rbpf, odometry or graph" (for messages).

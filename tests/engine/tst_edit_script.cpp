@@ -153,6 +153,40 @@ private slots:
         QVERIFY(std::abs(info.cellCenterY(y0) + 0.5 - 0.025) < 0.03);   // map y -0.5..0.5
         QCOMPARE(c.size(), std::size_t(200));
     }
+    // A "closure" action is the app's Closure tool on the latest path pose: with the graph
+    // mapper a manual closure through MappingPipeline::addManualClosure; ignored otherwise.
+    void playerAddsAClosure() {
+        const EditScript s = parse(R"({"frame": "map", "actions": [
+            {"t": 1.0, "tool": "closure", "pose": [0.4, 0.1, 5]}]})");  // near the start
+        QCOMPARE(s.actions[0].tool, EditTool::Closure);
+        QVERIFY(std::abs(s.actions[0].pose.theta - 5.0 * std::numbers::pi / 180.0) < 1e-12);
+        QVERIFY(errorOf(R"({"actions": [{"t": 1, "tool": "closure", "pose": [1, 2]}]})")
+                    .contains("/actions/0/pose"));
+        for (const auto kind : {SourceSpec::MapperKind::Graph, SourceSpec::MapperKind::Odometry}) {
+            SourceSpec spec;
+            spec.location = "lab";
+            spec.mapper = kind;
+            spec.scenario_dirs = {test::sourcePath("resources/scenarios")};
+            std::unique_ptr<MappingPipeline> p = makePipeline(spec);
+            std::optional<MapUpdate> u;
+            // Far enough that the path has nodes beyond the latest one's chain neighbours.
+            while (!p->finished() && (!u || u->stamp < 60.0))
+                if (auto v = p->step()) u = std::move(v);
+            QVERIFY(u);
+            const std::size_t before = p->publish().closures.size();
+            EditScriptPlayer player(s);
+            QCOMPARE(player.applyDue(*p, u->robot.get(), u->stamp), std::size_t(1));
+            const MapUpdate after = p->publish();
+            if (kind == SourceSpec::MapperKind::Odometry) {
+                QVERIFY(after.closures.empty());
+                continue;
+            }
+            QCOMPARE(after.closures.size(), before + 1);
+            QVERIFY(after.closures.back().kind == ClosureKind::Manual);
+            QVERIFY(after.closures.back().enabled);
+        }
+    }
+
     void playerAppliesChangesAndReseedsThePose() {
         SourceSpec spec;
         spec.location = "lab";
