@@ -41,8 +41,15 @@ void EditLayerModel::forgetSteps() {
 }
 
 void EditLayerModel::pushUndo(Stroke s) {
-    m_history->undo.push_back({this, std::move(s)});
+    m_history->undo.push_back({this, std::move(s), {}});
     m_history->redo.clear();
+}
+
+void EditLayerModel::pushAction(std::function<void(bool)> apply) {
+    for (EditLayerModel* m : m_history->models) m->endStroke();
+    m_history->undo.push_back({this, {}, std::move(apply)});
+    m_history->redo.clear();
+    historyChanged();
 }
 
 void EditLayerModel::historyChanged() {
@@ -137,7 +144,10 @@ void EditLayerModel::undo() {
     if (m_history->undo.empty()) return;
     Step s = std::move(m_history->undo.back());
     m_history->undo.pop_back();
-    s.model->replay(s.stroke, false);
+    if (s.action)
+        s.action(false);
+    else
+        s.model->replay(s.stroke, false);
     m_history->redo.push_back(std::move(s));
     historyChanged();
 }
@@ -147,7 +157,10 @@ void EditLayerModel::redo() {
     if (m_history->redo.empty()) return;
     Step s = std::move(m_history->redo.back());
     m_history->redo.pop_back();
-    s.model->replay(s.stroke, true);
+    if (s.action)
+        s.action(true);
+    else
+        s.model->replay(s.stroke, true);
     m_history->undo.push_back(std::move(s));
     historyChanged();
 }

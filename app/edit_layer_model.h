@@ -3,6 +3,7 @@
 #include <QtQml/qqmlregistration.h>
 #include <QObject>
 
+#include <functional>
 #include <memory>
 #include <unordered_set>
 #include <vector>
@@ -46,6 +47,11 @@ public:
     // Applies a batch of changes as one undo step (tools that edit regions).
     int applyChanges(const std::vector<EditChange>& changes);
 
+    // Records an operator action that is not a cell change (a loop closure added or removed)
+    // as one undo step of this model's history, done already: undo calls apply(false), redo
+    // apply(true). Like strokes, it drops the redo steps; reset() forgets it.
+    void pushAction(std::function<void(bool redo)> apply);
+
     Q_INVOKABLE void undo();
     Q_INVOKABLE void redo();
     // Removes every edit (one undo step).
@@ -82,6 +88,7 @@ private:
     struct Step {
         EditLayerModel* model;
         Stroke stroke;
+        std::function<void(bool)> action;  // set for pushAction steps (no cells)
     };
     struct History {
         std::vector<Step> undo, redo;

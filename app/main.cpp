@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include "core/process_stats.h"
+#include "pipeline/source_spec.h"
 
 Q_IMPORT_QML_PLUGIN(Augmap_CorePlugin)
 Q_IMPORT_QML_PLUGIN(Augmap_UiPlugin)
@@ -60,9 +61,11 @@ int main(int argc, char* argv[]) {
     QCommandLineOption scenario({QStringLiteral("s"), QStringLiteral("scenario")},
                                 QStringLiteral("Simulated scenario to map (default: lab)."),
                                 QStringLiteral("name"), QStringLiteral("lab"));
-    QCommandLineOption mapper(QStringLiteral("mapper"),
-                              QStringLiteral("Mapper: rbpf (default) or odometry."),
-                              QStringLiteral("kind"), QStringLiteral("rbpf"));
+    QCommandLineOption mapper(
+        QStringLiteral("mapper"),
+        QStringLiteral("Mapper of the first run: %1 (default: the one chosen last, rbpf at first).")
+            .arg(QString::fromStdString(augmap::mapperKindNames())),
+        QStringLiteral("kind"));
     QCommandLineOption quitAfter(QStringLiteral("quit-after"),
                                  QStringLiteral("Quit after this many seconds (smoke tests)."),
                                  QStringLiteral("seconds"));

@@ -30,6 +30,9 @@ struct MapSnapshot {
     std::uint64_t run_id = 0;          // SourceSpec::run_id of the run that produced it
     std::uint64_t edits_revision = 0;  // revision of the last edit layer the merger had
     MapperHealth health;
+    // Graph mapper: its loop closures (node poses at both ends, automatic or operator-added,
+    // enabled or removed); empty for the other mappers.
+    std::vector<LoopClosure> closures;
     double progress = 0.0;
     // Accuracy of the merged map M against the scenario's ground truth (simulations only).
     std::optional<MapAccuracy> accuracy;

@@ -29,6 +29,7 @@ void MapperWorker::start(SourceSpecPtr spec) {
         return;
     }
     m_snapshots.reset();
+    m_requested_closures.clear();
     m_edits_revision = 0;
     m_run_id = spec->run_id;
     if (m_pipeline->source().isLive()) {
@@ -105,6 +106,24 @@ void MapperWorker::resetPose(Pose2D pose, double stamp) {
     if (!m_pipeline) return;
     m_pipeline->resetPose(pose, stamp >= 0.0 ? std::optional<double>(stamp) : std::nullopt);
     if (m_pipeline->scansProcessed() > 0) emitSnapshot(m_pipeline->publish());
+}
+
+void MapperWorker::addManualClosure(quint64 token, double stamp, Pose2D picked, Pose2D world) {
+    if (!m_pipeline) return;
+    const int id = m_pipeline->addManualClosure(stamp, picked, world).value_or(0);
+    if (id > 0) m_requested_closures[token] = id;
+    emit closureAdded(token, id);
+    if (id > 0) emitSnapshot(m_pipeline->publish());
+}
+
+void MapperWorker::setClosureEnabled(int id, bool enabled) {
+    if (m_pipeline && m_pipeline->setClosureEnabled(id, enabled))
+        emitSnapshot(m_pipeline->publish());
+}
+
+void MapperWorker::setRequestedClosureEnabled(quint64 token, bool enabled) {
+    const auto it = m_requested_closures.find(token);
+    if (it != m_requested_closures.end()) setClosureEnabled(it->second, enabled);
 }
 
 void MapperWorker::tick() {

@@ -4,6 +4,7 @@
 #include <QObject>
 #include <QTimer>
 
+#include <map>
 #include <memory>
 
 #include "map_snapshot.h"
@@ -33,6 +34,15 @@ public slots:
     // Operator pose correction: the robot was at `pose` at sensor time `stamp` (now when
     // negative); publishes at once.
     void resetPose(augmap::Pose2D pose, double stamp = -1.0);
+    // Operator's loop closure (graph mapper): the path pose `picked` of the scan at sensor time
+    // `stamp` belongs at `world`. Answers closureAdded(token, id) (id 0: not added) and
+    // publishes at once.
+    void addManualClosure(quint64 token, double stamp, augmap::Pose2D picked,
+                          augmap::Pose2D world);
+    // Removes (enabled false) or restores closure `id` (an automatic one, or any), publishes.
+    void setClosureEnabled(int id, bool enabled);
+    // The same for the closure added by request `token` (its id may not have reached the UI).
+    void setRequestedClosureEnabled(quint64 token, bool enabled);
     // Stops the run and releases the source.
     void stop();
 
@@ -41,6 +51,8 @@ signals:
     // The merger now holds the edits of `revision`.
     void editsAcknowledged(quint64 revision);
     void runStarted(QString description);
+    // Request `token` of addManualClosure made closure `id` (0: the mapper could not add it).
+    void closureAdded(quint64 token, int id);
     void runFinished(quint64 skippedLines);
     void failed(QString message);
 
@@ -61,6 +73,7 @@ private:
     quint64 m_edits_revision = 0;
     std::uint64_t m_run_id = 0;
     SnapshotBuilder m_snapshots;
+    std::map<quint64, int> m_requested_closures;  // request token -> closure id, this run
 };
 
 }  // namespace augmap

@@ -34,6 +34,7 @@ RunControl::RunControl(QObject* parent) : QObject(parent) {
         emit runFinished();
     });
     connect(m_worker, &MapperWorker::editsAcknowledged, this, &RunControl::editsAcknowledged);
+    connect(m_worker, &MapperWorker::closureAdded, this, &RunControl::closureAdded);
     m_thread.start();
 }
 
@@ -45,6 +46,7 @@ RunControl::~RunControl() {
 std::uint64_t RunControl::start(SourceSpec spec) {
     spec.mapper = m_mapper;
     spec.run_id = ++m_run_id;
+    m_run_mapper = mapperName();
     m_finished = false;
     auto shared = std::make_shared<const SourceSpec>(std::move(spec));
     MapperWorker* w = m_worker;
@@ -99,6 +101,41 @@ void RunControl::setMapperName(const QString& name) {
     if (k == m_mapper) return;
     m_mapper = k;
     emit stateChanged();
+}
+
+QStringList RunControl::mapperNames() const {
+    QStringList names;
+    for (const SourceSpec::MapperKind k : mapperKinds())
+        names << QString::fromStdString(mapperKindName(k));
+    return names;
+}
+
+QString RunControl::mapperLabel(const QString& name) const {
+    const auto k = mapperKindFromName(name.toStdString());
+    if (!k) return name;
+    return tr(mapperKindLabel(*k).c_str());
+}
+
+quint64 RunControl::addManualClosure(double stamp, Pose2D picked, Pose2D world) {
+    const quint64 token = ++m_closure_token;
+    MapperWorker* w = m_worker;
+    QMetaObject::invokeMethod(
+        w, [w, token, stamp, picked, world] { w->addManualClosure(token, stamp, picked, world); },
+        Qt::QueuedConnection);
+    return token;
+}
+
+void RunControl::setClosureEnabled(int id, bool enabled) {
+    MapperWorker* w = m_worker;
+    QMetaObject::invokeMethod(
+        w, [w, id, enabled] { w->setClosureEnabled(id, enabled); }, Qt::QueuedConnection);
+}
+
+void RunControl::setRequestedClosureEnabled(quint64 token, bool enabled) {
+    MapperWorker* w = m_worker;
+    QMetaObject::invokeMethod(
+        w, [w, token, enabled] { w->setRequestedClosureEnabled(token, enabled); },
+        Qt::QueuedConnection);
 }
 
 void RunControl::sendEdits(EditLayerPtr layer, quint64 revision) {

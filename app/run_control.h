@@ -2,6 +2,7 @@
 
 #include <QtQml/qqmlregistration.h>
 #include <QObject>
+#include <QStringList>
 #include <QThread>
 
 #include "map_snapshot.h"
@@ -26,6 +27,10 @@ class RunControl : public QObject {
     Q_PROPERTY(QString sourceName READ sourceName NOTIFY stateChanged)
     // "rbpf", "odometry" or "graph": the mapper of the next run.
     Q_PROPERTY(QString mapperName READ mapperName WRITE setMapperName NOTIFY stateChanged)
+    // Every mapper kind's name (the engine's mapperKindName), the default first.
+    Q_PROPERTY(QStringList mapperNames READ mapperNames CONSTANT)
+    // The mapper of the current run ("" before the first run).
+    Q_PROPERTY(QString runMapperName READ runMapperName NOTIFY stateChanged)
 
 public:
     explicit RunControl(QObject* parent = nullptr);
@@ -41,6 +46,11 @@ public:
     QString mapperName() const;
     void setMapperName(const QString& name);
     SourceSpec::MapperKind mapper() const { return m_mapper; }
+    QStringList mapperNames() const;
+    QString runMapperName() const { return m_run_mapper; }
+    // The mapper kind `name` for the operator ("particle filter", "pose graph"...; the engine's
+    // mapperKindLabel), translated; the name itself when unknown.
+    Q_INVOKABLE QString mapperLabel(const QString& name) const;
 
     // Starts mapping what `spec` describes (its mapper: the one set here), replacing any run;
     // returns the run id its snapshots will carry.
@@ -57,6 +67,13 @@ public:
     void sendChanges(EditChangesPtr changes, double resolution, quint64 revision);
     // The robot was at `pose` at sensor time `stamp` (now when negative).
     void resetPose(Pose2D pose, double stamp);
+    // Operator's loop closure (graph mapper): path pose `picked` at sensor time `stamp` belongs
+    // at `world`. Returns the request's token; closureAdded(token, id) answers.
+    quint64 addManualClosure(double stamp, Pose2D picked, Pose2D world);
+    // Removes (false) or restores (true) closure `id`.
+    void setClosureEnabled(int id, bool enabled);
+    // The same for the closure of request `token`.
+    void setRequestedClosureEnabled(quint64 token, bool enabled);
 
 signals:
     void stateChanged();
@@ -65,6 +82,9 @@ signals:
     // The merger holds the edits of `revision`.
     void editsAcknowledged(quint64 revision);
     void runFinished();
+    // The closure request `token` made closure `id` (0: not added: no graph mapper, or no node
+    // to tie the scan to).
+    void closureAdded(quint64 token, int id);
     void failed(QString message);
 
 private:
@@ -73,7 +93,8 @@ private:
     bool m_running = false, m_paused = false, m_finished = false;
     double m_speed = 1.0;
     SourceSpec::MapperKind m_mapper = SourceSpec::MapperKind::ParticleFilter;
-    QString m_source_name;
+    QString m_source_name, m_run_mapper;
+    quint64 m_closure_token = 0;
     std::uint64_t m_run_id = 0;
 };
 

@@ -38,6 +38,10 @@ class RunStatus : public QObject {
     Q_PROPERTY(quint64 latestEditsRevision READ latestEditsRevision NOTIFY changed)
     // Samples in the history (one per snapshot with new scans).
     Q_PROPERTY(int samples READ samples NOTIFY changed)
+    // Graph mapper: loop closures in force (removed ones not counted), and of those the
+    // operator's.
+    Q_PROPERTY(int closures READ closures NOTIFY changed)
+    Q_PROPERTY(int manualClosures READ manualClosures NOTIFY changed)
 
 public:
     explicit RunStatus(QObject* parent = nullptr);
@@ -70,6 +74,8 @@ public:
     }
     quint64 latestEditsRevision() const { return m_latest ? m_latest->edits_revision : 0; }
     int samples() const { return static_cast<int>(m_history.size()); }
+    int closures() const { return countClosures(false); }
+    int manualClosures() const { return countClosures(true); }
 
     // One plotted quantity over run time, as points (x: seconds since the first reading):
     // "neff", "matchScore", "f1" (simulations), "resamples" (one point per resampling event,
@@ -82,6 +88,13 @@ signals:
     void sampled();
 
 private:
+    int countClosures(bool manual_only) const {
+        int n = 0;
+        if (m_latest)
+            for (const LoopClosure& c : m_latest->closures)
+                n += c.enabled && (!manual_only || c.kind == ClosureKind::Manual);
+        return n;
+    }
     struct Sample {
         double t, neff, match, f1;
         int resamples;

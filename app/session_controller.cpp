@@ -75,7 +75,17 @@ SessionController::SessionController(QObject* parent)
         emit editsAcknowledged(rev);
     });
     connect(&m_run, &RunControl::stateChanged, this, [this] {
-        if (m_settings->value("speed").toDouble() != m_run.speed()) storeSettings();
+        if (m_settings->value("speed").toDouble() != m_run.speed() ||
+            m_settings->value("mapper").toString() != m_run.mapperName())
+            storeSettings();
+    });
+    connect(&m_run, &RunControl::closureAdded, this, [this](quint64 token, int id) {
+        if (m_closure_requests.erase(token) == 0) return;  // a replaced run's
+        if (id == 0)
+            setError(tr("No loop closure added: the scan has no graph node to tie it to"));
+        else
+            emit notice(tr("Loop closure %1 added; the graph is re-optimised").arg(id));
+        emit closureAnswered(id);
     });
 
     m_sync_timer.setSingleShot(true);
@@ -90,7 +100,8 @@ SessionController::SessionController(QObject* parent)
     applyViewSettings(
         {{"speed", m_settings->value("speed", 1.0).toDouble()},
          {"auto_sync", m_settings->value("autoSync", false).toBool()},
-         {"view_mode", m_settings->value("viewMode", "merged").toString().toStdString()}});
+         {"view_mode", m_settings->value("viewMode", "merged").toString().toStdString()},
+         {"mapper", m_settings->value("mapper", m_run.mapperName()).toString().toStdString()}});
 }
 
 SessionController::~SessionController() {
@@ -122,7 +133,8 @@ void SessionController::markClean() {
 nlohmann::json SessionController::viewSettingsJson() const {
     return {{"speed", m_run.speed()},
             {"auto_sync", m_auto_sync},
-            {"view_mode", kViewModeNames[static_cast<int>(m_view_mode)]}};
+            {"view_mode", kViewModeNames[static_cast<int>(m_view_mode)]},
+            {"mapper", m_run.mapperName().toStdString()}};
 }
 
 void SessionController::applyViewSettings(const nlohmann::json& j) {
@@ -131,12 +143,17 @@ void SessionController::applyViewSettings(const nlohmann::json& j) {
     if (const auto v = j.find("view_mode"); v != j.end() && v->is_string())
         for (int i = 0; i < 4; ++i)
             if (*v == kViewModeNames[i]) setViewMode(static_cast<ViewMode>(i));
+    // The mapper of the next run, by the engine's names (an unknown name is ignored).
+    if (const auto m = j.find("mapper"); m != j.end() && m->is_string())
+        if (mapperKindFromName(m->get<std::string>()))
+            m_run.setMapperName(QString::fromStdString(m->get<std::string>()));
 }
 
 void SessionController::storeSettings() {
     m_settings->setValue("speed", m_run.speed());
     m_settings->setValue("autoSync", m_auto_sync);
     m_settings->setValue("viewMode", kViewModeNames[static_cast<int>(m_view_mode)]);
+    m_settings->setValue("mapper", m_run.mapperName());
 }
 
 void SessionController::setLiveView(bool live) {
@@ -187,6 +204,7 @@ void SessionController::startWith(SourceSpec spec, const QString& session_file) 
     m_status.clear();
     m_view.reset();
     m_acked = 0;
+    m_closure_requests.clear();
     m_last_error.clear();
     m_session_file = session_file;
     m_spec.run_id = m_run.start(m_spec);
@@ -307,6 +325,40 @@ void SessionController::correctPose(double x, double y, double theta, double sta
     emit poseCorrectionRequested();
 }
 
+bool SessionController::graphRun() {
+    if (m_spec.mapper == SourceSpec::MapperKind::Graph && m_run.running()) return true;
+    setError(tr("Loop closures need a run with the graph mapper (Robot menu)"));
+    return false;
+}
+
+bool SessionController::addClosure(double stamp, double px, double py, double pt, double wx,
+                                   double wy, double wt) {
+    if (!graphRun()) return false;
+    const quint64 token = m_run.addManualClosure(stamp, {px, py, pt}, {wx, wy, wt});
+    m_closure_requests.insert(token);
+    RunControl* run = &m_run;
+    const std::uint64_t run_id = m_run.runId();
+    m_edits.pushAction([run, token, run_id](bool redo) {
+        if (run->runId() == run_id) run->setRequestedClosureEnabled(token, redo);
+    });
+    return true;
+}
+
+bool SessionController::removeClosure(int id) {
+    if (!graphRun()) return false;
+    if (id <= 0) {
+        setError(tr("No loop closure to remove"));
+        return false;
+    }
+    m_run.setClosureEnabled(id, false);
+    RunControl* run = &m_run;
+    const std::uint64_t run_id = m_run.runId();
+    m_edits.pushAction([run, id, run_id](bool redo) {
+        if (run->runId() == run_id) run->setClosureEnabled(id, !redo);
+    });
+    return true;
+}
+
 int SessionController::sentEditAt(int cx, int cy) const {
     if (!m_view) return 0;
     return m_edits.sentLayer().get(m_view->merged->info().toWorldCell({cx, cy}));
@@ -348,6 +400,7 @@ bool SessionController::openSession(const QString& pathOrUrl) {
         setError(QString::fromUtf8(e.what()));
         return false;
     }
+    m_run.setMapperName(QString::fromStdString(mapperKindName(f.spec.mapper)));  // maps on with it
     startWith(f.spec, QString::fromStdString(file.string()));
     applyViewSettings(f.view_settings);
     const double res = f.session.robot_map.info().resolution;
@@ -374,6 +427,7 @@ bool SessionController::restoreJournal() {
         } else {
             SourceSpec spec = baseSpec();
             sourceSpecFromJson(r.source, spec);
+            m_run.setMapperName(QString::fromStdString(mapperKindName(spec.mapper)));
             start(std::move(spec));
             m_edits.reset(r.replay.resolution);
         }

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <set>
 
 #include "crash_journal.h"
 #include "edit_layer_model.h"
@@ -114,6 +115,15 @@ public:
     // Operator pose correction: the robot is at (x, y, theta) in the map frame; with `stamp`
     // (sensor time, >= 0) it was there at that time (the time of the map corrected on).
     Q_INVOKABLE void correctPose(double x, double y, double theta, double stamp = -1.0);
+    // Operator's loop closure (graph mapper): the path pose (px, py, pt) of the scan at sensor
+    // time `stamp` belongs at (wx, wy, wt) (map frame). A queued request to the worker, which
+    // re-optimises the graph and publishes; one undo step (undo removes it, redo restores it).
+    // False (and lastError) when the run's mapper is not the graph mapper.
+    Q_INVOKABLE bool addClosure(double stamp, double px, double py, double pt, double wx,
+                                double wy, double wt);
+    // Removes loop closure `id` (a wrong automatic one, or one of mine): the graph is
+    // re-optimised without it; one undo step (undo restores it).
+    Q_INVOKABLE bool removeClosure(int id);
     // Writes the session (robot map, edit layer, keepout, trajectory, settings) atomically.
     Q_INVOKABLE bool saveSession(const QString& pathOrUrl);
     // Opens a session: shows its map with its edits and maps on over it from where it ended.
@@ -136,6 +146,8 @@ signals:
     void editsAcknowledged(quint64 revision);
     void editsSent(int count);
     void poseCorrectionRequested();
+    // A closure request was answered: `id` > 0 the closure made, 0 none (the error says why).
+    void closureAnswered(int id);
 
 private:
     void onSnapshot(MapSnapshotPtr s);
@@ -151,6 +163,8 @@ private:
     nlohmann::json viewSettingsJson() const;
     void applyViewSettings(const nlohmann::json& j);
     void storeSettings();
+    // True when the current run maps with the graph mapper; else says so (lastError).
+    bool graphRun();
 
     EditLayerModel m_edits;
     EditLayerModel m_keepout;
@@ -167,6 +181,7 @@ private:
     quint64 m_saved_edits_revision = 0, m_saved_keepout_revision = 0;
     QString m_session_file, m_last_error;
     quint64 m_acked = 0;
+    std::set<quint64> m_closure_requests;  // this run's closure requests not answered yet
     int m_last_sent = 0;
 };
 

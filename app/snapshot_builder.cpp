@@ -47,6 +47,7 @@ MapSnapshotPtr SnapshotBuilder::build(MapUpdate&& u, std::uint64_t run_id,
     s->run_id = run_id;
     s->edits_revision = edits_revision;
     s->health = u.health;
+    s->closures = std::move(u.closures);
     s->progress = u.progress;
     s->accuracy = std::move(accuracy);
     m_prev_robot = s->robot;

@@ -331,7 +331,8 @@ bool TileGridItem::isBrushTool() const {
 
 bool TileGridItem::isDragTool() const {
     return m_tool == Tool::Line || m_tool == Tool::Rect || m_tool == Tool::Erase ||
-           m_tool == Tool::Revert || m_tool == Tool::Pose || m_tool == Tool::Measure;
+           m_tool == Tool::Revert || m_tool == Tool::Pose || m_tool == Tool::Measure ||
+           m_tool == Tool::Closure;
 }
 
 void TileGridItem::updateCursorShape() {
@@ -339,7 +340,7 @@ void TileGridItem::updateCursorShape() {
         setCursor(Qt::ClosedHandCursor);
     else if (m_tool == Tool::Pan)
         setCursor(Qt::OpenHandCursor);
-    else if (m_tool == Tool::Pose)
+    else if (m_tool == Tool::Pose || m_tool == Tool::Closure)
         setCursor(Qt::PointingHandCursor);
     else if (isBrushTool())
         setCursor(Qt::BlankCursor);  // the brush outline is drawn under the pointer
@@ -375,6 +376,19 @@ int TileGridItem::applyDrag(double x0, double y0, double x1, double y1, bool alt
         emit poseCorrectionRequested(p.x, p.y, p.theta, m_snapshot->stamp);  // where it was then
         return 1;
     }
+    if (m_tool == Tool::Closure) {
+        if (std::hypot(x1 - x0, y1 - y0) < 4.0) {  // a click: remove the closure under it
+            const int id = closureAt(x0, y0);
+            if (id > 0) emit closureRemovalRequested(id);
+            return id > 0 ? 1 : 0;
+        }
+        const std::optional<TimedPose> pick = pathPoseNear(x0, y0);
+        if (!pick) return 0;
+        const Pose2D& p = pick->pose;
+        emit closureRequested(pick->stamp, p.x, p.y, p.theta, p.x + (b.x() - a.x()),
+                              p.y + (b.y() - a.y()), p.theta);
+        return 1;
+    }
     if (!m_edits) return 0;
     return m_edits->applyChanges(
         actionChanges(operatorAction(operatorTool(m_tool), {a.x(), a.y()}, {b.x(), b.y()},
@@ -391,9 +405,68 @@ Pose2D TileGridItem::poseFromDrag(double x0, double y0, double x1, double y1) co
     return {a.x(), a.y(), theta};
 }
 
+std::optional<TimedPose> TileGridItem::pathPoseNear(double x, double y) const {
+    if (!m_snapshot || !m_snapshot->trajectory) return std::nullopt;
+    std::optional<TimedPose> best;
+    double best_d = 15.0;
+    for (const TimedPose& p : *m_snapshot->trajectory) {
+        const QPointF q = worldToItem(p.pose.x, p.pose.y);
+        const double dist = std::hypot(q.x() - x, q.y() - y);
+        if (dist <= best_d) {
+            best_d = dist;
+            best = p;
+        }
+    }
+    return best;
+}
+
+int TileGridItem::closureAt(double x, double y) const {
+    if (!m_snapshot || !m_show_closures) return 0;
+    int best = 0;
+    double best_d = 6.0;
+    const QPointF p(x, y);
+    for (const LoopClosure& c : m_snapshot->closures) {
+        if (!c.enabled) continue;
+        const QPointF a = worldToItem(c.from_pose.x, c.from_pose.y);
+        const QPointF b = worldToItem(c.to_pose.x, c.to_pose.y);
+        const QPointF ab = b - a;
+        const double len2 = QPointF::dotProduct(ab, ab);
+        const double t =
+            len2 > 0 ? std::clamp(QPointF::dotProduct(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+        const QPointF q = a + ab * t;
+        const double dist = std::hypot(p.x() - q.x(), p.y() - q.y());
+        if (dist <= best_d) {
+            best_d = dist;
+            best = c.id;
+        }
+    }
+    return best;
+}
+
 std::vector<QPointF> TileGridItem::previewSegments() const {
     if (!m_dragging || m_tool == Tool::Measure) return {};
     const QPointF a = m_drag_start, b = m_drag_end;
+    if (m_tool == Tool::Closure) {
+        if (!m_closure_pick || !m_snapshot || !m_snapshot->trajectory) return {};
+        // The picked place and the path around it (3 m each way), moved with the drag: line it
+        // up with where it belongs.
+        const Pose2D& p = m_closure_pick->pose;
+        const QPointF from = worldToItem(p.x, p.y), shift = b - a;
+        std::vector<QPointF> out{from, from + shift};
+        bool joined = false;  // the previous path pose was near too: join them
+        QPointF last;
+        for (const TimedPose& t : *m_snapshot->trajectory) {
+            if (std::hypot(t.pose.x - p.x, t.pose.y - p.y) > 3.0) {
+                joined = false;
+                continue;
+            }
+            const QPointF q = worldToItem(t.pose.x, t.pose.y) + shift;
+            if (joined) out.insert(out.end(), {last, q});
+            last = q;
+            joined = true;
+        }
+        return out;
+    }
     if (m_tool == Tool::Line) return {a, b};
     if (m_tool == Tool::Pose) {
         const QPointF delta = b - a;
@@ -450,6 +523,8 @@ void TileGridItem::mousePressEvent(QMouseEvent* e) {
     } else if (isDragTool() && m_snapshot) {
         m_dragging = true;
         m_drag_start = m_drag_end = e->position();
+        if (m_tool == Tool::Closure)
+            m_closure_pick = pathPoseNear(e->position().x(), e->position().y());
         if (m_tool == Tool::Measure) {
             const QPointF w = itemToWorld(e->position());
             m_measure = std::make_pair(w, w);
@@ -558,7 +633,8 @@ void TileGridItem::keyPressEvent(QKeyEvent* e) {
         {Qt::Key_H, Tool::Pan},         {Qt::Key_A, Tool::Add},     {Qt::Key_D, Tool::Delete},
         {Qt::Key_Escape, Tool::Delete}, {Qt::Key_K, Tool::Keepout}, {Qt::Key_U, Tool::Unknown},
         {Qt::Key_L, Tool::Line},        {Qt::Key_R, Tool::Rect},    {Qt::Key_E, Tool::Erase},
-        {Qt::Key_V, Tool::Revert},      {Qt::Key_P, Tool::Pose},    {Qt::Key_M, Tool::Measure}};
+        {Qt::Key_V, Tool::Revert},      {Qt::Key_P, Tool::Pose},    {Qt::Key_M, Tool::Measure},
+        {Qt::Key_C, Tool::Closure}};
     for (const auto& [key, t] : kToolKeys)
         if (e->key() == key) {
             setTool(t);
@@ -693,6 +769,14 @@ OverlayShapes TileGridItem::overlayShapes() const {
         const QPointF o = item(0, 0);
         s.points[OverlayShapes::AxisX] = {o, item(1, 0)};
         s.points[OverlayShapes::AxisY] = {o, item(0, 1)};
+    }
+    if (m_show_closures) {
+        for (const LoopClosure& c : m_snapshot->closures) {
+            if (!c.enabled) continue;
+            auto& l = s.points[c.kind == ClosureKind::Manual ? OverlayShapes::ClosureManual
+                                                              : OverlayShapes::ClosureAutomatic];
+            l.insert(l.end(), {item(c.from_pose.x, c.from_pose.y), item(c.to_pose.x, c.to_pose.y)});
+        }
     }
     s.points[OverlayShapes::Preview] = previewSegments();
     if (m_hovering && isBrushTool() && !m_panning) {

@@ -48,6 +48,9 @@ class TileGridItem : public QQuickItem {
     Q_PROPERTY(bool showGridLines MEMBER m_show_grid_lines NOTIFY layersVisibleChanged)
     Q_PROPERTY(bool showEdits READ showEdits WRITE setShowEdits NOTIFY layersVisibleChanged)
     Q_PROPERTY(bool showAxes MEMBER m_show_axes NOTIFY layersVisibleChanged)
+    // The graph mapper's loop closures as lines between their two nodes (automatic and the
+    // operator's in their own colours; removed ones not drawn).
+    Q_PROPERTY(bool showClosures MEMBER m_show_closures NOTIFY layersVisibleChanged)
     Q_PROPERTY(bool hasMap READ hasMap NOTIFY mapChanged)
     Q_PROPERTY(int mapWidth READ mapWidth NOTIFY mapChanged)
     Q_PROPERTY(int mapHeight READ mapHeight NOTIFY mapChanged)
@@ -73,7 +76,9 @@ public:
     // Pan; Add / Delete / Keepout / Unknown paint with the brush; Line, Rect, Erase (a region:
     // robot obstacles in it become free), Revert (a region: my edits in it dropped) act on a
     // dragged segment or rectangle; Pose sets the robot's real pose (press at it, drag towards
-    // its heading); Measure drags a segment and shows its length and angle.
+    // its heading); Measure drags a segment and shows its length and angle; Closure (graph
+    // mapper) drags a place of the robot's path onto where it belongs (a loop closure), or a
+    // click on a closure line removes that closure.
     enum class Tool {
         Pan,
         Add,
@@ -85,7 +90,8 @@ public:
         Revert,
         Pose,
         Unknown,
-        Measure
+        Measure,
+        Closure
     };
     Q_ENUM(Tool)
     enum class DisplayMode { Merged, Robot, Difference };
@@ -165,7 +171,12 @@ public:
     // Applies a drag tool (Line, Rect, Erase, Revert, Pose, Measure) from item point (x0, y0) to
     // (x1, y1) as one undo step; `alternate` is Shift (Rect: outline only). Returns the cells
     // changed (Pose: 1 when a correction was requested; Measure: 1).
+    // Closure: a drag from the path near (x0, y0) requests a closure there (1); a click (under
+    // 4 px) on a closure line requests its removal (1); otherwise 0.
     Q_INVOKABLE int applyDrag(double x0, double y0, double x1, double y1, bool alternate = false);
+    // Id of the drawn (enabled) loop closure whose line passes within 6 px of item point (x, y),
+    // the nearest; 0 when none.
+    Q_INVOKABLE int closureAt(double x, double y) const;
 
     static constexpr double kGridLineScale = 8.0;
 
@@ -184,6 +195,12 @@ signals:
     // The operator says the robot is at (x, y, theta) in the map frame; it was there at sensor
     // time `stamp` (the time of the map shown).
     void poseCorrectionRequested(double x, double y, double theta, double stamp);
+    // The Closure tool: the path pose (px, py, pt) of the scan at sensor time `stamp` belongs at
+    // (wx, wy, wt) (map frame).
+    void closureRequested(double stamp, double px, double py, double pt, double wx, double wy,
+                          double wt);
+    // The Closure tool: the operator removes loop closure `id`.
+    void closureRemovalRequested(int id);
 
 protected:
     QSGNode* updatePaintNode(QSGNode* old, UpdatePaintNodeData*) override;
@@ -212,6 +229,8 @@ private:
     void updateCursorShape();
     // The pose a Pose-tool drag from item point (x0, y0) to (x1, y1) stands for (map frame).
     Pose2D poseFromDrag(double x0, double y0, double x1, double y1) const;
+    // The path pose nearest to item point (x, y), within 15 px (the Closure tool's pick).
+    std::optional<TimedPose> pathPoseNear(double x, double y) const;
     std::vector<QPointF> previewSegments() const;
     OverlayShapes overlayShapes() const;
     void paintLine(CellIndex from, CellIndex to);
@@ -230,13 +249,14 @@ private:
     double m_brush_radius = 0.0;
     DisplayMode m_display_mode = DisplayMode::Merged;
     bool m_show_trajectory = true, m_show_scan = true, m_show_grid_lines = true,
-         m_show_edits = true, m_show_axes = true;
+         m_show_edits = true, m_show_axes = true, m_show_closures = true;
     bool m_dragging = false;
     // A snapshot arrived during a drag: the view holds still under the drag (the pose tool's
     // scan preview and the press point refer to the map shown) and shows it on release.
     bool m_snapshot_waiting = false;
     QPointF m_drag_start, m_drag_end;
     std::optional<std::pair<QPointF, QPointF>> m_measure;  // world points
+    std::optional<TimedPose> m_closure_pick;               // Closure drag: the path pose picked
     mutable std::optional<QRectF> m_known;                 // of m_snapshot
 
     // Tiles. GUI thread: which tiles need a new image, and the images made for the render thread

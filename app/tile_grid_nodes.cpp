@@ -113,6 +113,10 @@ QColor OverlayShapes::colour(Layer l) {
             return QColor(33, 33, 33, 200);
         case Measure:
             return QColor(216, 27, 96);
+        case ClosureAutomatic:
+            return QColor(30, 136, 229);  // blue
+        case ClosureManual:
+            return QColor(142, 36, 170);  // purple: the operator's
         case Count:
             break;
     }
@@ -120,7 +124,9 @@ QColor OverlayShapes::colour(Layer l) {
 }
 
 float OverlayShapes::lineWidth(Layer l) {
-    return l == AxisX || l == AxisY || l == Measure ? 2.0f : 1.5f;
+    return l == AxisX || l == AxisY || l == Measure || l == ClosureAutomatic || l == ClosureManual
+               ? 2.0f
+               : 1.5f;
 }
 
 OverlayNode::OverlayNode() {

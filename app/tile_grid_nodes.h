@@ -49,7 +49,20 @@ private:
 
 // What the overlay draws, in item pixels: one list of points per layer.
 struct OverlayShapes {
-    enum Layer { Trajectory, Scan, Robot, GridLines, AxisX, AxisY, Preview, Brush, Measure, Count };
+    enum Layer {
+        Trajectory,
+        Scan,
+        Robot,
+        GridLines,
+        AxisX,
+        AxisY,
+        ClosureAutomatic,  // loop closures found by the graph mapper
+        ClosureManual,     // the operator's
+        Preview,
+        Brush,
+        Measure,
+        Count
+    };
     std::array<std::vector<QPointF>, Count> points;
     // How each layer's points are drawn and in what colour.
     static QSGGeometry::DrawingMode mode(Layer l);

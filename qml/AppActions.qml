@@ -106,6 +106,7 @@ QtObject {
     readonly property Action keepoutTool: ToolAction { text: qsTr("&Keepout"); shortcut: "K"; tool: TileGridItem.Keepout; iconName: "keepout" }
     readonly property Action unknownTool: ToolAction { text: qsTr("&Unknown"); shortcut: "U"; tool: TileGridItem.Unknown; iconName: "unknown" }
     readonly property Action measureTool: ToolAction { text: qsTr("&Measure"); shortcut: "M"; tool: TileGridItem.Measure; iconName: "measure" }
+    readonly property Action closureTool: ToolAction { text: qsTr("Loop &closure"); shortcut: "C"; tool: TileGridItem.Closure; iconName: "closure" }
 
     // View
     readonly property Action zoomIn: Action {
@@ -158,15 +159,16 @@ QtObject {
     readonly property Action speed1: SpeedAction { text: qsTr("Speed 1x"); factor: 1 }
     readonly property Action speed4: SpeedAction { text: qsTr("Speed 4x"); factor: 4 }
     readonly property Action speedMax: SpeedAction { text: qsTr("As fast as possible"); factor: 0 }
+    // The mapper of the next run: one action per kind the engine names (session.run.mapperNames),
+    // made by the Robot menu's Instantiator.
     readonly property ActionGroup mapperGroup: ActionGroup { exclusive: true }
-    readonly property Action mapperRbpf: Action {
-        text: qsTr("Particle filter mapper (next run)"); checkable: true
-        checked: acts.session.run.mapperName === "rbpf"; ActionGroup.group: acts.mapperGroup
-        onTriggered: acts.session.run.mapperName = "rbpf"
+    component MapperAction: Action {
+        required property string kind
+        text: qsTr("%1 mapper (next run)").arg(acts.session.run.mapperLabel(kind))
+        checkable: true
+        checked: acts.session.run.mapperName === kind
+        ActionGroup.group: acts.mapperGroup
+        onTriggered: acts.session.run.mapperName = kind
     }
-    readonly property Action mapperOdometry: Action {
-        text: qsTr("Odometry-only mapper (next run)"); checkable: true
-        checked: acts.session.run.mapperName === "odometry"; ActionGroup.group: acts.mapperGroup
-        onTriggered: acts.session.run.mapperName = "odometry"
-    }
+    readonly property Component mapperAction: Component { MapperAction {} }
 }

@@ -27,6 +27,7 @@ qt_add_qml_module(augmap_ui
         MapLegend.qml
     RESOURCES
         icons/add.svg
+        icons/closure.svg
         icons/delete.svg
         icons/erase.svg
         icons/keepout.svg

@@ -41,11 +41,20 @@ ToolBar {
         spacing: 18
         Field {
             name: qsTr("Mapper")
-            value: panel.session.run.mapperName === "rbpf" ? qsTr("particle filter") : qsTr("odometry")
+            // The running mapper (the one chosen for the next run before any run).
+            value: panel.session.run.mapperLabel(panel.session.run.runMapperName.length > 0
+                                                 ? panel.session.run.runMapperName : panel.session.run.mapperName)
             widest: qsTr("particle filter")
             valueObjectName: "mapperLabel"
         }
         Field { name: qsTr("Particles"); value: panel.status.particles; widest: "0000" }
+        Field {
+            visible: panel.session.run.runMapperName === "graph"
+            name: qsTr("Closures")
+            value: qsTr("%1 (%2 mine)").arg(panel.status.closures).arg(panel.status.manualClosures)
+            widest: "0000 (000 mine)"
+            valueObjectName: "closuresLabel"
+        }
         Field {
             name: qsTr("Neff")
             value: panel.status.neff.toFixed(1)

@@ -20,7 +20,7 @@ ApplicationWindow {
     // Set by main.cpp from the command line.
     property string startupScenario: "lab"
     property string startupLog: ""
-    property string startupMapper: "rbpf"
+    property string startupMapper: ""  // empty: the one chosen last (settings)
     property bool autoStart: true
 
     // What the view shows (SessionController.ViewMode; kept in QSettings and the session).
@@ -52,7 +52,7 @@ ApplicationWindow {
     }
 
     Component.onCompleted: {
-        sessionController.run.mapperName = startupMapper;
+        if (startupMapper.length > 0) sessionController.run.mapperName = startupMapper;
         if (!autoStart) return;
         if (sessionController.journal.recoverableEdits > 0) {
             restoreDialog.open();  // it starts the run once the operator has decided
@@ -142,6 +142,7 @@ ApplicationWindow {
             AppMenuItem { action: appActions.keepoutTool }
             AppMenuItem { action: appActions.unknownTool }
             AppMenuItem { action: appActions.measureTool }
+            AppMenuItem { action: appActions.closureTool }
         }
         AppMenu {
             title: qsTr("&View")
@@ -161,14 +162,23 @@ ApplicationWindow {
             AppMenuItem { action: appActions.plots }
         }
         AppMenu {
+            id: robotMenu
             title: qsTr("&Robot")
             AppMenuItem { action: appActions.playPause }
             AppMenuItem { action: appActions.speed1 }
             AppMenuItem { action: appActions.speed4 }
             AppMenuItem { action: appActions.speedMax }
             MenuSeparator {}
-            AppMenuItem { action: appActions.mapperRbpf }
-            AppMenuItem { action: appActions.mapperOdometry }
+            Instantiator {
+                model: sessionController.run.mapperNames
+                delegate: AppMenuItem {
+                    required property string modelData
+                    objectName: "mapperItem_" + modelData
+                    action: appActions.mapperAction.createObject(this, {kind: modelData})
+                }
+                onObjectAdded: (index, object) => robotMenu.insertItem(robotMenu.count, object)
+                onObjectRemoved: (index, object) => robotMenu.removeItem(object)
+            }
         }
     }
 
@@ -237,6 +247,8 @@ ApplicationWindow {
     Connections {
         target: tileGrid
         function onPoseCorrectionRequested(x, y, theta, stamp) { sessionController.correctPose(x, y, theta, stamp); }
+        function onClosureRequested(stamp, px, py, pt, wx, wy, wt) { sessionController.addClosure(stamp, px, py, pt, wx, wy, wt); }
+        function onClosureRemovalRequested(id) { sessionController.removeClosure(id); }
     }
 
     RosLinkStatus { id: rosLink }

@@ -6,6 +6,7 @@
 #include <QQmlApplicationEngine>
 #include <QQuickItem>
 #include <QQuickWindow>
+#include <QSettings>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -234,6 +235,25 @@ private slots:
             QTest::qWait(300);
             m_window->grabWindow().save(qEnvironmentVariable("AUGMAP_SHOT") + ".menu.png");
         }
+    }
+
+    // The Robot menu lists every mapper kind the engine names; the one chosen is the next run's
+    // and the health panel shows it (no run yet); it is kept in the settings.
+    void robotMenuChoosesTheMapper() {
+        QObject* rbpf = find<QObject>("mapperItem_rbpf");
+        QObject* graph = find<QObject>("mapperItem_graph");
+        QVERIFY(rbpf && graph && find<QObject>("mapperItem_odometry"));
+        QVERIFY(graph->property("text").toString().contains("pose graph"));
+        QObject* action = graph->property("action").value<QObject*>();
+        QVERIFY(action);
+        QMetaObject::invokeMethod(action, "trigger");
+        QCOMPARE(m_session->run()->mapperName(), QStringLiteral("graph"));
+        QVERIFY(graph->property("checked").toBool());
+        QVERIFY(!rbpf->property("checked").toBool());
+        QQuickItem* label = find("mapperLabel");
+        QTRY_COMPARE(label->property("text").toString(), QStringLiteral("pose graph"));
+        QSettings settings(m_dir.filePath("state") + "/settings.ini", QSettings::IniFormat);
+        QCOMPARE(settings.value("mapper").toString(), QStringLiteral("graph"));
     }
 
     // The view mode is an enum of the session, and the view follows it.

@@ -55,6 +55,23 @@ public:
         return MapSnapshotRef(std::move(s));
     }
 
+    // `base` with one more loop closure (a graph mapper's) between world points (x0, y0) and
+    // (x1, y1): automatic or the operator's, enabled or removed. Ids count from 1.
+    Q_INVOKABLE augmap::MapSnapshotRef withClosure(const augmap::MapSnapshotRef& base, double x0,
+                                                   double y0, double x1, double y1, bool manual,
+                                                   bool enabled) {
+        auto s = std::make_shared<MapSnapshot>(*base.get());
+        LoopClosure c;
+        c.id = static_cast<int>(s->closures.size()) + 1;
+        c.from_pose = {x0, y0, 0.0};
+        c.to_pose = {x1, y1, 0.0};
+        c.kind = manual ? ClosureKind::Manual : ClosureKind::Automatic;
+        c.enabled = enabled;
+        s->closures.push_back(c);
+        s->map_updates = ++m_updates;
+        return MapSnapshotRef(std::move(s));
+    }
+
 private:
     std::size_t m_updates = 0;
 };
