@@ -1,9 +1,11 @@
 #include "ros1_link.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "pipeline/source_spec.h"
-#include "slam/rbpf_mapper.h"
+#include "slam/gmapping_params.h"
+#include "slam/graph/graph_params.h"
 
 namespace augmap {
 namespace {
@@ -65,8 +67,12 @@ Ros1Session startRos1Session(const ros1::NodeOptions& opts, double wait_seconds)
     Ros1Session s;
     s.source = std::make_shared<LiveSource>("ROS 1 node " + opts.node_name);
     s.link = std::make_shared<Ros1Link>();
-    std::vector<std::string> names;
-    for (const GMappingParamInfo& p : listGMappingParams()) names.push_back(p.name);
+    // Both mappers' parameter names are read; ~mapper says which set applies.
+    std::vector<std::string> gmapping_names, graph_names, names;
+    for (const GMappingParamInfo& p : listGMappingParams()) gmapping_names.push_back(p.name);
+    for (const GraphParamInfo& p : listGraphParams()) graph_names.push_back(p.name);
+    names = gmapping_names;
+    names.insert(names.end(), graph_names.begin(), graph_names.end());
 
     ros1::NodeSink sink;
     const std::shared_ptr<LiveSource> live = s.source;
@@ -103,15 +109,32 @@ Ros1Session startRos1Session(const ros1::NodeOptions& opts, double wait_seconds)
     };
     s.link->attach(ros1::startNode(opts, std::move(sink), names, wait_seconds));
     s.settings = s.link->node().settings();
-    for (const auto& [name, value] : s.settings.mapper_params) {
-        try {
-            setGMappingParam(s.params, name, value);
-        } catch (const std::invalid_argument& e) {
-            s.link->shutdown();
-            throw std::invalid_argument(std::string("parameter ~") + e.what());
-        }
+    const std::optional<SourceSpec::MapperKind> kind = mapperKindFromName(s.settings.mapper);
+    if (!kind) {
+        s.link->shutdown();
+        throw std::invalid_argument("parameter ~mapper must be " + mapperKindNames() + ", got '" +
+                                    s.settings.mapper + "'");
     }
-    validateGMappingParams(s.params);
+    s.mapper.mapper = *kind;
+    s.mapper.seed = static_cast<std::uint64_t>(std::max(0, s.settings.seed));
+    s.mapper.threads = s.settings.threads;
+    const std::vector<std::string>& own =
+        *kind == SourceSpec::MapperKind::Graph ? graph_names : gmapping_names;
+    for (const auto& [name, value] : s.settings.mapper_params)
+        if (std::find(own.begin(), own.end(), name) != own.end())
+            s.mapper.mapper_params[name] = value;
+    try {
+        validateMapperParams(s.mapper.mapper, s.mapper.mapper_params);
+        if (*kind == SourceSpec::MapperKind::ParticleFilter) {
+            GMappingParams g;
+            for (const auto& [name, value] : s.mapper.mapper_params)
+                setGMappingParam(g, name, value);
+            validateGMappingParams(g);
+        }
+    } catch (const std::invalid_argument& e) {
+        s.link->shutdown();
+        throw std::invalid_argument(std::string("parameter ~") + e.what());
+    }
     if (!(s.settings.map_update_interval > 0))
         throw std::invalid_argument("parameter ~map_update_interval must be positive");
     s.pipeline.publish_period = s.settings.map_update_interval;
@@ -120,11 +143,8 @@ Ros1Session startRos1Session(const ros1::NodeOptions& opts, double wait_seconds)
 }
 
 std::unique_ptr<MappingPipeline> makeRos1Pipeline(const Ros1Session& session) {
-    RbpfOptions opts;
-    opts.seed = static_cast<std::uint64_t>(std::max(0, session.settings.seed));
-    opts.threads = session.settings.threads;
     auto pipeline = std::make_unique<MappingPipeline>(
-        readerOf(session.source), makeRbpfMapper(session.params, opts), session.pipeline);
+        readerOf(session.source), makeMapper(session.mapper), session.pipeline);
     pipeline->addLink(session.link);
     return pipeline;
 }

@@ -10,7 +10,7 @@
 #include "pipeline/map_link.h"
 #include "pipeline/mapping_pipeline.h"
 #include "ros1_node.h"
-#include "slam/gmapping_params.h"
+#include "pipeline/source_spec.h"
 #include "sources/live_source.h"
 
 namespace augmap {
@@ -42,7 +42,9 @@ private:
 struct Ros1Session {
     std::shared_ptr<LiveSource> source;
     std::shared_ptr<Ros1Link> link;
-    GMappingParams params;    // slam_gmapping's parameters (the server's values over the defaults)
+    // The mapper (makeMapper): ~mapper's kind, ~seed, ~threads, and the server's values of that
+    // kind's parameters (slam_gmapping's names for rbpf, the graph mapper's for graph).
+    SourceSpec mapper;
     PipelineConfig pipeline;  // publish_period = ~map_update_interval
     ros1::NodeSettings settings;
 };
@@ -52,8 +54,8 @@ struct Ros1Session {
 // named).
 Ros1Session startRos1Session(const ros1::NodeOptions& opts, double wait_seconds = 10.0);
 
-// Builds the pipeline for a session: the RBPF mapper with the session's parameters, the link
-// added.
+// Builds the pipeline for a session: the mapper of session.mapper (makeMapper, as every other
+// source), the link added.
 std::unique_ptr<MappingPipeline> makeRos1Pipeline(const Ros1Session& session);
 
 // Registers the SourceSpec::Kind::Ros1 factory with makePipeline: location = master URI (empty:

@@ -167,6 +167,7 @@ private:
         m_pnh.param("use_imu", s.use_imu, s.use_imu);
         m_pnh.param("seed", s.seed, s.seed);
         m_pnh.param("threads", s.threads, s.threads);
+        m_pnh.param("mapper", s.mapper, s.mapper);
         for (const std::string& name : names) {
             double v = 0;
             if (m_pnh.getParam(name, v)) s.mapper_params[name] = v;

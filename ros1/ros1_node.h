@@ -81,7 +81,8 @@ struct NodeSettings {
     bool use_odom_topic = true;              // fall back to /odom when tf has no odometry
     bool use_imu = false;
     int seed = 1, threads = 0;
-    std::map<std::string, double> mapper_params;  // GMapping parameters the server set
+    std::string mapper = "rbpf";                  // ~mapper: rbpf, odometry or graph
+    std::map<std::string, double> mapper_params;  // mapper parameters the server set
 };
 
 class Node {

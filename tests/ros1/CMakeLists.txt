@@ -25,6 +25,13 @@ add_test(NAME tst_ros1_link_real_log
 set_tests_properties(tst_ros1_link tst_ros1_link_real_log PROPERTIES LABELS ros TIMEOUT 180
     SKIP_RETURN_CODE 77)
 add_dependencies(ros1_test_helper augmap-cli)
+# ~mapper: a bad kind refused, the graph mapper mapping a short bag (a few seconds).
+add_test(NAME tst_ros1_mapper_param
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros1_mapper_param_test.py
+            --cli $<TARGET_FILE:augmap-cli> --helper $<TARGET_FILE:ros1_test_helper>
+            --make-bag ${CMAKE_CURRENT_SOURCE_DIR}/make_bag.py
+            --state ${ROS1_TEST_STATE}/mapper-param)
+set_tests_properties(tst_ros1_mapper_param PROPERTIES LABELS ros TIMEOUT 120)
 
 if(AUGMAP_BUILD_APP)
     augmap_add_test(tst_ros1_app LABEL ros SOURCES tst_ros1_app.cpp LIBS augmap_core TIMEOUT 180)

@@ -183,14 +183,7 @@ def main():
     if a.log and not os.path.exists(a.log):
         print('SKIPPED: real log %s is absent (AUGMAP_SHARED_DATA)' % a.log)
         return 77
-    shutil.rmtree(a.state, ignore_errors=True)
-    os.makedirs(a.state)
-    port = free_port()
-    uri = 'http://127.0.0.1:%d' % port
-    env = dict(os.environ, ROS_MASTER_URI=uri, ROS_HOSTNAME='127.0.0.1', ROS_IP='127.0.0.1',
-               ROS_HOME=os.path.join(a.state, 'ros_home'),
-               ROS_LOG_DIR=os.path.join(a.state, 'ros_log'), PYTHONUNBUFFERED='1')
-    env.pop('ROS_NAMESPACE', None)
+    uri, env = fresh_ros_state(a.state)
     os.environ.update(env)
     procs = Procs()
     try:
@@ -199,21 +192,64 @@ def main():
         procs.stop_all()
 
 
-def run(a, uri, env, procs):
-    st = a.state
-    t0 = time.monotonic()
+def fresh_ros_state(state):
+    """Empties `state`; returns a master URI on a free 127.0.0.1 port and an environment with
+    ROS_HOME and ROS_LOG_DIR under `state`."""
+    shutil.rmtree(state, ignore_errors=True)
+    os.makedirs(state)
+    uri = 'http://127.0.0.1:%d' % free_port()
+    env = dict(os.environ, ROS_MASTER_URI=uri, ROS_HOSTNAME='127.0.0.1', ROS_IP='127.0.0.1',
+               ROS_HOME=os.path.join(state, 'ros_home'),
+               ROS_LOG_DIR=os.path.join(state, 'ros_log'), PYTHONUNBUFFERED='1')
+    env.pop('ROS_NAMESPACE', None)
+    return uri, env
+
+
+def interrupt_node(node, out):
+    """SIGINT to augmap-cli ros; checks it exits 0 and returns its out/metrics.json ({} if none)."""
+    node.send_signal(signal.SIGINT)
+    try:
+        rc = node.wait(60)
+    except subprocess.TimeoutExpired:
+        rc = None
+    check(rc == 0, 'augmap-cli ros exits 0 on SIGINT (%s)' % rc)
+    if not os.path.isfile(os.path.join(out, 'metrics.json')):
+        return {}
+    with open(os.path.join(out, 'metrics.json')) as f:
+        return json.load(f)
+
+
+def advertised(proxy, topic):
+    """Whether some node publishes `topic` (the master's view)."""
+    try:
+        _, _, topics = proxy.getPublishedTopics('/test', '')
+        return any(t == topic for t, _ in topics)
+    except OSError:
+        return False
+
+
+def start_master(procs, uri, st, env):
+    """rosmaster on `uri`'s port; returns (process, XML-RPC proxy), proxy None if it is not up."""
     master = procs.start('rosmaster', ['/usr/bin/python3', '/usr/bin/rosmaster', '--core', '-p',
                                        uri.rsplit(':', 1)[1]], st, env)
     proxy = xmlrpc.client.ServerProxy(uri)
+    up = check(wait_for(lambda: master_up(proxy), 15), 'rosmaster up on ' + uri)
+    return master, (proxy if up else None)
 
-    def master_up():
-        try:
-            proxy.getPid('/test')
-            return True
-        except OSError:
-            return False
 
-    if not check(wait_for(master_up, 15), 'rosmaster up on ' + uri):
+def master_up(proxy):
+    try:
+        proxy.getPid('/test')
+        return True
+    except OSError:
+        return False
+
+
+def run(a, uri, env, procs):
+    st = a.state
+    t0 = time.monotonic()
+    master, proxy = start_master(procs, uri, st, env)
+    if proxy is None:
         return 1
     stream = os.path.join(st, 'stream.jsonl')
     bag = os.path.join(st, 'input.bag')
@@ -271,14 +307,8 @@ def run(a, uri, env, procs):
     scan_pub = rospy.Publisher('/scan', LaserScan, queue_size=10)
     edit_pub = rospy.Publisher('/Edited_map', OccupancyGrid, queue_size=5)
 
-    def node_up():
-        try:
-            code, _, topics = proxy.getPublishedTopics('/test', '')
-            return any(t == '/map' for t, _ in topics)
-        except OSError:
-            return False
-
-    if not check(wait_for(node_up, 20), 'augmap-cli ros advertises /map'):
+    if not check(wait_for(lambda: advertised(proxy, '/map'), 20),
+                 'augmap-cli ros advertises /map'):
         return 1
     if not check(wait_for(lambda: edit_pub.get_num_connections() > 0 and
                           scan_pub.get_num_connections() > 0, 10),
@@ -432,7 +462,7 @@ def run(a, uri, env, procs):
               'the node reports the master gone')
         procs.start('rosmaster-again', ['/usr/bin/python3', '/usr/bin/rosmaster', '--core',
                                         '-p', uri.rsplit(':', 1)[1]], st, env)
-        check(wait_for(master_up, 15), 'rosmaster back on ' + uri)
+        check(wait_for(lambda: master_up(proxy), 15), 'rosmaster back on ' + uri)
         check(wait_for(lambda: 'is back: topics registered again' in
                        open(os.path.join(st, 'augmap.log')).read(), 15),
               'the node registers again with the new master')
@@ -443,18 +473,9 @@ def run(a, uri, env, procs):
         check(seen.returncode == 0, 'after the master came back, /map (with the edit) reaches a '
               'new client: ' + seen.stdout.strip())
 
-    node.send_signal(signal.SIGINT)
-    try:
-        rc = node.wait(60)
-    except subprocess.TimeoutExpired:
-        rc = None
-    check(rc == 0, 'augmap-cli ros exits 0 on SIGINT (%s)' % rc)
+    metrics = interrupt_node(node, out)
     for f in ('map.yaml', 'map.pgm', 'trajectory.txt', 'metrics.json'):
         check(os.path.isfile(os.path.join(out, f)), 'wrote ' + f)
-    metrics = {}
-    if os.path.isfile(os.path.join(out, 'metrics.json')):
-        with open(os.path.join(out, 'metrics.json')) as f:
-            metrics = json.load(f)
     link = metrics.get('link', {})
     dropped = link.get('scans_dropped', {})
     print('link: %s' % json.dumps(link), flush=True)
