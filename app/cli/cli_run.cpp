@@ -456,6 +456,18 @@ int runRun(int argc, char** argv) {
         if (after_edits) acc["after_edits"] = accuracyJson(*after_edits);
         metrics["accuracy"] = std::move(acc);
     }
+    if (!final_update.closures.empty()) {  // graph mapper: its loop closures, removed ones too
+        nlohmann::json closures = nlohmann::json::array();
+        for (const LoopClosure& c : final_update.closures)
+            closures.push_back({{"id", c.id},
+                                {"from", c.from},
+                                {"to", c.to},
+                                {"manual", c.kind == ClosureKind::Manual},
+                                {"enabled", c.enabled},
+                                {"from_pose", {c.from_pose.x, c.from_pose.y, c.from_pose.theta}},
+                                {"to_pose", {c.to_pose.x, c.to_pose.y, c.to_pose.theta}}});
+        metrics["closures"] = std::move(closures);
+    }
     // Scoring (before / after edits) and the script's actions are inside wall_seconds and
     // cpu_seconds; mapping alone:
     metrics["evaluation_seconds"] = eval_time.wall;
