@@ -174,7 +174,7 @@ ApplicationWindow {
                 delegate: AppMenuItem {
                     required property string modelData
                     objectName: "mapperItem_" + modelData
-                    action: appActions.mapperAction.createObject(this, {kind: modelData})
+                    action: appActions.mapperAction.createObject(appActions, {kind: modelData})  // owned by appActions
                 }
                 onObjectAdded: (index, object) => robotMenu.insertItem(robotMenu.count, object)
                 onObjectRemoved: (index, object) => robotMenu.removeItem(object)
