@@ -61,13 +61,11 @@ int main(int argc, char* argv[]) {
     QCommandLineOption scenario({QStringLiteral("s"), QStringLiteral("scenario")},
                                 QStringLiteral("Simulated scenario to map (default: lab)."),
                                 QStringLiteral("name"), QStringLiteral("lab"));
-    const QString default_mapper =
-        QString::fromStdString(augmap::mapperKindName(augmap::SourceSpec{}.mapper));
-    QCommandLineOption mapper(QStringLiteral("mapper"),
-                              QStringLiteral("Mapper: %1 (default: %2).")
-                                  .arg(QString::fromStdString(augmap::mapperKindNames()),
-                                       default_mapper),
-                              QStringLiteral("kind"), default_mapper);
+    QCommandLineOption mapper(
+        QStringLiteral("mapper"),
+        QStringLiteral("Mapper of the first run: %1 (default: the one chosen last, rbpf at first).")
+            .arg(QString::fromStdString(augmap::mapperKindNames())),
+        QStringLiteral("kind"));
     QCommandLineOption quitAfter(QStringLiteral("quit-after"),
                                  QStringLiteral("Quit after this many seconds (smoke tests)."),
                                  QStringLiteral("seconds"));

@@ -22,6 +22,13 @@ std::size_t EditScriptPlayer::applyDue(MappingPipeline& pipeline, const Occupanc
         const EditAction& a = m_script.actions[m_next];
         if (a.tool == EditTool::Pose) {
             pipeline.resetPose(m_to_map.compose(a.pose));
+        } else if (a.tool == EditTool::Closure) {
+            // The app's Closure tool: the latest path pose dragged onto `pose` (the request the
+            // app's worker makes, MappingPipeline::addManualClosure with the picked pose).
+            const std::vector<TimedPose> path = pipeline.mapper().trajectory();
+            if (!path.empty())
+                pipeline.addManualClosure(path.back().stamp, path.back().pose,
+                                          m_to_map.compose(a.pose));
         } else {
             if (!robot) break;
             const double res = robot->info().resolution;
