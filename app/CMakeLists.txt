@@ -55,11 +55,12 @@ qt_add_qml_module(augmap_core
         tile_grid_nodes.h tile_grid_nodes.cpp
         tile_grid_item.h tile_grid_item.cpp
         ros_link_status.h ros_link_status.cpp
+        rosbridge_service.h rosbridge_service.cpp
 )
 target_compile_features(augmap_core PUBLIC cxx_std_20)
 target_include_directories(augmap_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(augmap_core
-    PUBLIC augmap_engine Qt6::Core Qt6::Gui Qt6::Qml Qt6::Quick
+    PUBLIC augmap_engine augmap_rosbridge Qt6::Core Qt6::Gui Qt6::Qml Qt6::Quick
     PRIVATE augmap_warnings)
 if(AUGMAP_WITH_ROS1)  # the ROS 1 source kind and the connection panel's status
     target_link_libraries(augmap_core PUBLIC augmap_ros1)

@@ -3,17 +3,38 @@
 #include <exception>
 
 #include "pipeline/mapping_pipeline.h"
+#include "rosbridge/rosbridge_server.h"
 #include "sources/simulator_source.h"
 
 namespace augmap {
 namespace {
 constexpr qint64 kTickBudgetMs = 15;  // keep the worker's event loop responsive to edits
 constexpr std::size_t kMaxLiveAccuracyCells = 4'000'000;
+constexpr int kRemoteEditPollMs = 100;
 }  // namespace
 
-MapperWorker::MapperWorker() : m_timer(this) {
+// The app's rosbridge server as a link of every pipeline the worker builds: the server outlives
+// runs and may come and go during one. Used on the worker's thread only.
+class ServedLink final : public MapLink {
+public:
+    std::shared_ptr<RosbridgeServer> server;
+    void publishMaps(const MapUpdate& update) override {
+        if (server) server->publishMaps(update);
+    }
+    void relayReading(const SensorReading& reading) override {
+        if (server) server->relayReading(reading);
+    }
+    std::vector<OccupancyGrid> takeRemoteEdits() override {
+        return server ? server->takeRemoteEdits() : std::vector<OccupancyGrid>{};
+    }
+};
+
+MapperWorker::MapperWorker()
+    : m_timer(this), m_served(std::make_shared<ServedLink>()), m_remote_timer(this) {
     m_timer.setInterval(5);
     connect(&m_timer, &QTimer::timeout, this, &MapperWorker::tick);
+    m_remote_timer.setInterval(kRemoteEditPollMs);
+    connect(&m_remote_timer, &QTimer::timeout, this, &MapperWorker::pollRemoteEdits);
 }
 
 MapperWorker::~MapperWorker() {
@@ -28,6 +49,9 @@ void MapperWorker::start(SourceSpecPtr spec) {
         emit failed(QString::fromStdString(e.what()));
         return;
     }
+    m_pipeline->addLink(m_served);
+    // A live robot publishes its own stream; a log's or a simulation's is served.
+    if (m_served->server) m_served->server->setRelayStream(!m_pipeline->source().isLive());
     m_snapshots.reset();
     m_edits_revision = 0;
     m_run_id = spec->run_id;
@@ -47,6 +71,26 @@ void MapperWorker::stop() {
     m_timer.stop();
     if (m_pipeline) m_pipeline->setReadyCallback({});
     m_pipeline.reset();
+}
+
+void MapperWorker::setServer(std::shared_ptr<RosbridgeServer> server) {
+    m_served->server = std::move(server);
+    if (!m_served->server) {
+        m_remote_timer.stop();
+        return;
+    }
+    m_remote_timer.start();
+    if (!m_pipeline) return;
+    m_served->server->setRelayStream(!m_pipeline->source().isLive());
+    // The latched /map at once, also when the run is paused or over.
+    if (m_pipeline->scansProcessed() > 0) emitSnapshot(m_pipeline->publish());
+}
+
+void MapperWorker::pollRemoteEdits() {
+    if (!m_pipeline || !m_served->server || m_pipeline->scansProcessed() == 0) return;
+    // While mapping, step() takes them and the next publication carries them.
+    if (m_timer.isActive() && !m_pipeline->finished()) return;
+    if (m_served->server->hasRemoteEdits()) emitSnapshot(m_pipeline->publish());
 }
 
 void MapperWorker::wake() {

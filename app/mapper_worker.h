@@ -11,6 +11,9 @@
 
 namespace augmap {
 
+class RosbridgeServer;
+class ServedLink;
+
 // Runs source -> mapper -> merger in its own thread. A parentless QObject moved to a QThread:
 // it is driven only through its slots (queued, typed) and answers only through its signals,
 // carrying immutable snapshots. It shares no mutable state with the UI.
@@ -19,6 +22,11 @@ class MapperWorker : public QObject {
 public:
     MapperWorker();
     ~MapperWorker() override;
+
+    // Serves every run from now on through `server` (null: no longer): it gets each publication
+    // and, for a log or a simulation, each reading; its clients' edits are merged, also while
+    // the run is paused or over. Call on the worker's thread (RunControl::setServer).
+    void setServer(std::shared_ptr<RosbridgeServer> server);
 
 public slots:
     // Opens the source of `spec` and starts mapping (replacing any current run).
@@ -51,6 +59,8 @@ private:
     void emitSnapshot(MapUpdate&& update);
     void restartClock();
     void acknowledgeEdits(quint64 revision);
+    // Remote edits came while the pipeline is not stepping (paused, over, waiting): publish.
+    void pollRemoteEdits();
 
     std::unique_ptr<MappingPipeline> m_pipeline;
     QTimer m_timer;
@@ -61,6 +71,8 @@ private:
     quint64 m_edits_revision = 0;
     std::uint64_t m_run_id = 0;
     SnapshotBuilder m_snapshots;
+    std::shared_ptr<ServedLink> m_served;  // in every pipeline; forwards to the server, if any
+    QTimer m_remote_timer;
 };
 
 }  // namespace augmap

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "rosbridge/rosbridge_source.h"
 #include "sources/link_status.h"
 #ifdef AUGMAP_WITH_ROS1
 #include "ros1_link.h"
@@ -13,12 +14,16 @@
 namespace augmap {
 namespace {
 
-std::optional<LinkStatus> currentStatus() {
+// The status of the link that maps now, and its kind.
+std::optional<LinkStatus> currentStatus(QString& kind) {
 #ifdef AUGMAP_WITH_ROS1
-    return ros1LinkStatus();
-#else
-    return std::nullopt;
+    if (std::optional<LinkStatus> s = ros1LinkStatus()) {
+        kind = QStringLiteral("ROS 1");
+        return s;
+    }
 #endif
+    kind = QStringLiteral("rosbridge");
+    return rosbridgeLinkStatus();
 }
 
 double rate(const LinkStatus& s, const char* channel) {
@@ -31,7 +36,7 @@ double rate(const LinkStatus& s, const char* channel) {
 RosLinkStatus::RosLinkStatus(QObject* parent) : QObject(parent), m_timer(this) {
     m_timer.setInterval(500);
     connect(&m_timer, &QTimer::timeout, this, &RosLinkStatus::poll);
-    if (available()) m_timer.start();
+    m_timer.start();
 }
 
 bool RosLinkStatus::available() const {
@@ -48,9 +53,13 @@ QString RosLinkStatus::defaultMasterUri() const {
 }
 
 void RosLinkStatus::poll() {
-    const std::optional<LinkStatus> s = currentStatus();
+    QString kind;
+    const std::optional<LinkStatus> s = currentStatus(kind);
     m_active = s.has_value();
     if (s) {
+        m_kind = kind;
+        m_endpoint = QString::fromStdString(s->endpoint);
+        m_reconnects = static_cast<int>(s->reconnects);
         m_connected = s->connected;
         m_state = QString::fromStdString(s->state);
         m_scan_rate = rate(*s, "scan");
@@ -71,6 +80,8 @@ void RosLinkStatus::poll() {
             lines << QStringLiteral("%1: %2").arg(QString::fromStdString(why)).arg(n);
         m_reasons = lines.join(QLatin1Char('\n'));
     } else {
+        m_kind.clear();
+        m_endpoint.clear();
         m_connected = false;
         m_state = tr("not connected");
     }

@@ -115,6 +115,13 @@ void RunControl::sendChanges(EditChangesPtr changes, double resolution, quint64 
         Qt::QueuedConnection);
 }
 
+void RunControl::setServer(std::shared_ptr<RosbridgeServer> server) {
+    MapperWorker* w = m_worker;
+    QMetaObject::invokeMethod(
+        w, [w, server = std::move(server)]() mutable { w->setServer(std::move(server)); },
+        Qt::BlockingQueuedConnection);
+}
+
 void RunControl::resetPose(Pose2D pose, double stamp) {
     MapperWorker* w = m_worker;
     QMetaObject::invokeMethod(

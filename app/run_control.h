@@ -9,6 +9,7 @@
 namespace augmap {
 
 class MapperWorker;
+class RosbridgeServer;
 
 // Run control: owns the worker thread and drives it (start a source, play / pause, speed,
 // stop), and hands its snapshots on. Every source kind goes through start(SourceSpec): a new
@@ -57,6 +58,9 @@ public:
     void sendChanges(EditChangesPtr changes, double resolution, quint64 revision);
     // The robot was at `pose` at sensor time `stamp` (now when negative).
     void resetPose(Pose2D pose, double stamp);
+    // Serves this run and the next ones through `server` (null: no longer). Returns once the
+    // worker holds it (or has let the old one go: its port is free again).
+    void setServer(std::shared_ptr<RosbridgeServer> server);
 
 signals:
     void stateChanged();

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "local_path.h"
+#include "rosbridge/rosbridge_source.h"
 #include "session_files.h"
 #ifdef AUGMAP_WITH_ROS1
 #include "ros1_link.h"
@@ -60,10 +61,15 @@ SessionController::SessionController(QObject* parent)
                                        &m_keepout.layer()};
           },
           this),
-      m_settings(openSettings()) {
+      m_settings(openSettings()),
+      m_bridge(m_settings.get(), this) {
 #ifdef AUGMAP_WITH_ROS1
     registerRos1Source();  // SourceSpec::Kind::Ros1 (connectRos, a restored crash journal)
 #endif
+    registerRosbridgeSource();  // SourceSpec::Kind::Rosbridge (connectRosbridge, the journal)
+    connect(&m_bridge, &RosbridgeService::serverChanged, this,
+            [this] { m_run.setServer(m_bridge.server()); });
+    connect(&m_bridge, &RosbridgeService::failed, this, &SessionController::setError);
     m_keepout.shareHistoryWith(&m_edits);  // Undo steps back through keepout strokes too
     m_spec.scenario_dirs =
         defaultScenarioDirs(QCoreApplication::applicationDirPath().toStdString());
@@ -91,6 +97,7 @@ SessionController::SessionController(QObject* parent)
         {{"speed", m_settings->value("speed", 1.0).toDouble()},
          {"auto_sync", m_settings->value("autoSync", false).toBool()},
          {"view_mode", m_settings->value("viewMode", "merged").toString().toStdString()}});
+    m_bridge.restore();  // serving when the app last ran: serve again (an error says why not)
 }
 
 SessionController::~SessionController() {
@@ -216,6 +223,17 @@ void SessionController::connectRos(const QString& masterUri, const QVariantMap& 
     s.link_options.clear();
     for (auto it = topics.begin(); it != topics.end(); ++it)
         s.link_options[it.key().toStdString()] = it.value().toString().trimmed().toStdString();
+    start(std::move(s));
+}
+
+void SessionController::connectRosbridge(const QString& url, const QVariantMap& topics) {
+    SourceSpec s = baseSpec();
+    s.kind = SourceSpec::Kind::Rosbridge;
+    s.location = url.trimmed().toStdString();
+    s.link_options.clear();
+    for (auto it = topics.begin(); it != topics.end(); ++it)
+        s.link_options[it.key().toStdString()] = it.value().toString().trimmed().toStdString();
+    m_bridge.rememberConnect(url.trimmed(), topics);
     start(std::move(s));
 }
 

@@ -13,6 +13,7 @@
 #include "edit_layer_model.h"
 #include "map_export.h"
 #include "map_snapshot.h"
+#include "rosbridge_service.h"
 #include "run_control.h"
 #include "run_status.h"
 
@@ -39,6 +40,8 @@ class SessionController : public QObject {
     Q_PROPERTY(augmap::RunStatus* status READ status CONSTANT)
     Q_PROPERTY(augmap::CrashJournal* journal READ journal CONSTANT)
     Q_PROPERTY(augmap::MapExport* exporter READ exporter CONSTANT)
+    // The rosbridge server of the session (File > Serve rosbridge...).
+    Q_PROPERTY(augmap::RosbridgeService* bridge READ bridge CONSTANT)
     // Show every new map as it arrives (off: only on acquireMap()).
     Q_PROPERTY(bool liveView READ liveView WRITE setLiveView NOTIFY settingsChanged)
     // Send edits to the merger as they are made.
@@ -72,6 +75,7 @@ public:
     RunStatus* status() { return &m_status; }
     CrashJournal* journal() { return &m_journal; }
     MapExport* exporter() { return &m_export; }
+    RosbridgeService* bridge() { return &m_bridge; }
     bool liveView() const { return m_live; }
     void setLiveView(bool live);
     bool autoSync() const { return m_auto_sync; }
@@ -107,6 +111,11 @@ public:
     // Maps a live robot through ROS 1: `masterUri` (empty: $ROS_MASTER_URI), `topics` by
     // name ("scan_topic", "odom_topic", "map_topic", "edits_topic", "node_name").
     Q_INVOKABLE void connectRos(const QString& masterUri, const QVariantMap& topics);
+    // Maps a live robot through its rosbridge server at `url` (ws://HOST:PORT), ROS 1 or ROS 2
+    // messages; `topics` by name ("scan_topic", "odom_topic", "tf_topic", "tf_static_topic",
+    // "map_topic": where M goes back, "" for none; see rosbridge_source.h). Reconnects when the
+    // link drops; remembered for the next time the dialog opens.
+    Q_INVOKABLE void connectRosbridge(const QString& url, const QVariantMap& topics);
     // Pulls the latest H into the view.
     Q_INVOKABLE void acquireMap();
     // Sends the whole edit layer to the merger.
@@ -159,6 +168,7 @@ private:
     CrashJournal m_journal;
     MapExport m_export;
     std::unique_ptr<QSettings> m_settings;
+    RosbridgeService m_bridge;  // after m_settings: it keeps its settings there
     SourceSpec m_spec;
     MapSnapshotPtr m_view;
     QTimer m_sync_timer;

@@ -13,6 +13,8 @@ qt_add_qml_module(augmap_ui
         HealthPanel.qml
         ToolButtonText.qml
         ConnectRosDialog.qml
+        ConnectRosbridgeDialog.qml
+        ServeRosbridgeDialog.qml
         ConnectionPanel.qml
         AppActions.qml
         AppMenu.qml

@@ -3,7 +3,8 @@ import QtQuick.Controls
 import QtQuick.Layouts
 import Augmap.Core
 
-// The live robot link's health: connected or not, message rates, odometry age, drops and why.
+// The live robot link's health (ROS 1 or rosbridge): connected or not, message rates, odometry
+// age, drops and why, reconnects.
 Pane {
     id: panel
     required property RosLinkStatus link
@@ -16,12 +17,14 @@ Pane {
         columns: 2
         columnSpacing: 10
         rowSpacing: 2
-        Label { text: qsTr("ROS link"); font.bold: true }
+        Label { objectName: "linkKindLabel"; text: qsTr("%1 link").arg(panel.link.kind); font.bold: true }
         Label {
             objectName: "linkStateLabel"
             text: panel.link.state
             color: panel.link.connected ? "#2e7d32" : "#c62828"
         }
+        Label { text: qsTr("Endpoint") }
+        Label { objectName: "linkEndpointLabel"; text: panel.link.endpoint }
         Label { text: qsTr("Scan / odom / tf") }
         Label {
             objectName: "linkRatesLabel"
@@ -39,6 +42,8 @@ Pane {
             text: qsTr("%1 received, %2 mapped, %3 dropped").arg(panel.link.scansReceived)
                   .arg(panel.link.scansQueued).arg(panel.link.scansDropped)
         }
+        Label { text: qsTr("Reconnects") }
+        Label { objectName: "linkReconnectsLabel"; text: String(panel.link.reconnects) }
         Label { text: qsTr("Dropped because"); visible: panel.link.scansDropped > 0 }
         Label { visible: panel.link.scansDropped > 0; text: panel.link.droppedReasons }
     }

@@ -81,6 +81,8 @@ ApplicationWindow {
             AppMenuItem { action: appActions.openLog }
             AppMenuItem { action: appActions.openSession }
             AppMenuItem { action: Action { text: qsTr("Connect to &ROS…"); onTriggered: connectRosDialog.open() } }
+            AppMenuItem { action: Action { text: qsTr("Connect to ros&bridge…"); onTriggered: connectRosbridgeDialog.open() } }
+            AppMenuItem { action: Action { text: qsTr("Ser&ve rosbridge…"); onTriggered: serveRosbridgeDialog.open() } }
             AppMenuItem { action: appActions.save }
             AppMenuItem { action: appActions.saveAs }
             AppMenu {
@@ -247,6 +249,8 @@ ApplicationWindow {
         anchors.margins: 8
     }
     ConnectRosDialog { id: connectRosDialog; session: sessionController; link: rosLink }
+    ConnectRosbridgeDialog { id: connectRosbridgeDialog; session: sessionController }
+    ServeRosbridgeDialog { id: serveRosbridgeDialog; bridge: sessionController.bridge }
 
     MapLegend {
         anchors.left: parent.left

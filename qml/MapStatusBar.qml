@@ -69,6 +69,14 @@ ToolBar {
             objectName: "scansLabel"
             text: qsTr("%1 scans, %2 maps").arg(bar.session.status.scansProcessed).arg(bar.session.status.mapUpdates)
         }
+        Label {  // the session's rosbridge server: where it listens and for how many
+            objectName: "rosbridgeLabel"
+            visible: bar.session.bridge.serving || bar.session.bridge.error.length > 0
+            text: bar.session.bridge.serving
+                  ? qsTr("rosbridge %1 · %2 clients").arg(bar.session.bridge.url).arg(bar.session.bridge.clients)
+                  : qsTr("rosbridge: %1").arg(bar.session.bridge.error)
+            color: bar.session.bridge.serving ? palette.windowText : "#c62828"
+        }
         Label {
             objectName: "sourceLabel"
             Layout.fillWidth: true

@@ -11,6 +11,7 @@
 #include "cli_args.h"
 #include "rosbridge/rosbridge_client.h"
 #include "rosbridge/rosbridge_server.h"
+#include "rosbridge/rosbridge_source.h"
 
 namespace augmap::cli {
 

@@ -302,19 +302,15 @@ int runRun(int argc, char** argv) {
     std::unique_ptr<MappingPipeline> pipeline;
     std::shared_ptr<LiveSource> live_source;
 #ifdef AUGMAP_WITH_ROSBRIDGE
-    std::shared_ptr<RosbridgeClient> client;
     std::shared_ptr<RosbridgeServer> server;
     if (live) {
         const RosbridgeClientOptions options = rosbridgeClientOptionsFrom(args);
         ensureQtCoreApplication();
-        live_source = std::make_shared<LiveSource>(options.url, 1'000'000);
-        try {
-            client = RosbridgeClient::start(options, live_source);
+        try {  // the app's File > Connect to rosbridge... builds the same pipeline
+            pipeline = makeRosbridgePipeline(spec, options, &live_source);
         } catch (const std::invalid_argument& e) {
             throw UsageError(e.what());
         }
-        pipeline = std::make_unique<MappingPipeline>(readerOf(live_source), makeMapper(spec));
-        pipeline->addLink(client);
     } else {
         pipeline = makePipeline(spec);  // throws on bad input
     }

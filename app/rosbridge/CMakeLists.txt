@@ -6,6 +6,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui WebSockets)
 add_library(augmap_rosbridge STATIC
     rosbridge_server.h rosbridge_server.cpp
     rosbridge_client.h rosbridge_client.cpp
+    rosbridge_source.h rosbridge_source.cpp
     png_compression.h png_compression.cpp)
 target_compile_features(augmap_rosbridge PUBLIC cxx_std_20)
 target_include_directories(augmap_rosbridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -194,6 +194,7 @@ public:
         return {};
     }
     std::uint16_t port() const { return m_server ? m_server->serverPort() : 0; }
+    void setRelayStream(bool relay) { m_options.relay_stream = relay; }
 
     // Takes what the pipeline queued and sends it to the subscribers.
     void drain() {
@@ -848,6 +849,12 @@ bool RosbridgeServer::hasRemoteEdits() const {
 RosbridgeServerStats RosbridgeServer::stats() const {
     std::lock_guard lock(m_thread->inbox->mutex);
     return m_thread->inbox->stats;
+}
+
+void RosbridgeServer::setRelayStream(bool relay) {
+    ServerCore* c = m_thread->core;
+    QMetaObject::invokeMethod(
+        c, [c, relay] { c->setRelayStream(relay); }, Qt::QueuedConnection);
 }
 
 void RosbridgeServer::publishMaps(const MapUpdate& update) {

@@ -56,6 +56,9 @@ public:
     // True when clients sent edits the pipeline has not taken yet.
     bool hasRemoteEdits() const;
     RosbridgeServerStats stats() const;
+    // Serves the relayed stream or not from now on (the options' relay_stream): the app's server
+    // outlives runs, of a log (relayed) and of a live robot (not: it publishes its own).
+    void setRelayStream(bool relay);
 
     void publishMaps(const MapUpdate& update) override;
     void relayReading(const SensorReading& reading) override;

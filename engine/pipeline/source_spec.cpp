@@ -28,6 +28,8 @@ const char* kindName(SourceSpec::Kind k) {
             return "carmen_log";
         case SourceSpec::Kind::Ros1:
             return "ros1";
+        case SourceSpec::Kind::Rosbridge:
+            return "rosbridge";
     }
     return "scenario";
 }
@@ -110,8 +112,9 @@ void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec) {
     };
     try {
         const std::string kind = field("kind").get<std::string>();
-        if (kind != "scenario" && kind != "carmen_log" && kind != "ros1")
-            throw std::invalid_argument("source.kind must be scenario, carmen_log or ros1");
+        if (kind != "scenario" && kind != "carmen_log" && kind != "ros1" && kind != "rosbridge")
+            throw std::invalid_argument(
+                "source.kind must be scenario, carmen_log, ros1 or rosbridge");
         const std::optional<SourceSpec::MapperKind> mapper =
             mapperKindFromName(field("mapper").get<std::string>());
         if (!mapper) throw std::invalid_argument("source.mapper must be " + mapperKindNames());
@@ -120,7 +123,8 @@ void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec) {
             throw std::invalid_argument("source.particles out of range");
         spec.kind = kind == "scenario"     ? SourceSpec::Kind::Scenario
                     : kind == "carmen_log" ? SourceSpec::Kind::CarmenLog
-                                           : SourceSpec::Kind::Ros1;
+                    : kind == "ros1"       ? SourceSpec::Kind::Ros1
+                                           : SourceSpec::Kind::Rosbridge;
         spec.location = field("location").get<std::string>();
         spec.seed = field("seed").get<std::uint64_t>();
         spec.mapper = *mapper;
@@ -147,7 +151,7 @@ std::unique_ptr<Mapper> makeMapper(const SourceSpec& spec) {
 }
 
 std::unique_ptr<MappingPipeline> makePipeline(const SourceSpec& spec) {
-    if (spec.kind == SourceSpec::Kind::Ros1) {
+    if (spec.kind == SourceSpec::Kind::Ros1 || spec.kind == SourceSpec::Kind::Rosbridge) {
         PipelineFactory f;
         {
             std::lock_guard lock(g_factories_mutex);
@@ -155,7 +159,9 @@ std::unique_ptr<MappingPipeline> makePipeline(const SourceSpec& spec) {
             if (it != factories().end()) f = it->second;
         }
         if (!f)
-            throw std::runtime_error("augmap was built without the ROS 1 link (AUGMAP_WITH_ROS1)");
+            throw std::runtime_error(spec.kind == SourceSpec::Kind::Ros1
+                                         ? "augmap was built without the ROS 1 link (AUGMAP_WITH_ROS1)"
+                                         : "augmap was built without the rosbridge link (Qt WebSockets)");
         return f(spec);
     }
     std::unique_ptr<SensorSource> source;

@@ -30,7 +30,9 @@ class MappingPipeline;
 struct SourceSpec {
     // Ros1: a live robot through the native ROS 1 link (location = master URI, empty for
     // ROS_MASTER_URI; link_options = topic names); built by the factory the link registers.
-    enum class Kind { Scenario, CarmenLog, Ros1 };
+    // Rosbridge: a live robot behind a rosbridge server (location = ws://HOST:PORT,
+    // link_options = topic names); built by the factory app/rosbridge registers.
+    enum class Kind { Scenario, CarmenLog, Ros1, Rosbridge };
     enum class MapperKind { ParticleFilter, Odometry, Graph };
     Kind kind = Kind::Scenario;
     std::string location = "lab";  // scenario name / path, or log path

@@ -19,6 +19,7 @@ struct LinkStatus {
     std::uint64_t scans_received = 0;
     std::uint64_t scans_queued = 0;                // handed to the mapper
     std::map<std::string, std::uint64_t> dropped;  // scans dropped, by reason
+    std::uint64_t reconnects = 0;  // times the link came back after it was lost
 };
 
 }  // namespace augmap

@@ -64,6 +64,8 @@ void LiveSource::warn(std::string message) {
 
 void LiveSource::setConnection(bool connected, std::string state) {
     std::lock_guard lock(m_mutex);
+    if (connected && !m_status.connected && m_was_connected) ++m_status.reconnects;
+    m_was_connected = m_was_connected || connected;
     m_status.connected = connected;
     m_status.state = std::move(state);
 }

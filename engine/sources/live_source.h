@@ -62,6 +62,7 @@ private:
     std::condition_variable m_cv;
     std::deque<SensorReading> m_queue;
     bool m_closed = false;
+    bool m_was_connected = false;  // connected once: a later connection is a reconnect
     std::function<void()> m_ready;
     LinkStatus m_status;
     std::map<std::string, std::deque<Clock::time_point>, std::less<>> m_arrivals;

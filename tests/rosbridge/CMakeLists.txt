@@ -22,3 +22,13 @@ foreach(case ${rosbridge_client_cases})
     set_tests_properties(tst_rosbridge_client_${case} PROPERTIES LABELS rosbridge TIMEOUT 180
         ENVIRONMENT "AUGMAP_CLI=$<TARGET_FILE:augmap-cli>")
 endforeach()
+
+# The app's side (tests/rosbridge/tst_rosbridge_app.cpp): a SessionController serving a session to
+# roslibjs, and connected to augmap-cli serving a log and to a robot's rosbridge server.
+augmap_add_test(tst_rosbridge_app LABEL rosbridge SOURCES tst_rosbridge_app.cpp LIBS augmap_core
+    TIMEOUT 300)
+target_compile_definitions(tst_rosbridge_app PRIVATE
+    AUGMAP_NODE="${AUGMAP_NODE}"
+    AUGMAP_CLI="$<TARGET_FILE:augmap-cli>"
+    AUGMAP_ROSBRIDGE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(tst_rosbridge_app augmap-cli)
