@@ -59,6 +59,14 @@ std::optional<MapUpdate> MappingPipeline::step() {
     return std::nullopt;
 }
 
+void MappingPipeline::setEdits(EditLayer u) {
+    if (!m_remote_edits.empty() && m_remote_edits.resolution() == u.resolution())
+        for (const auto& [w, v] : m_remote_edits.cells())
+            if (u.get(w) == 0) u.set(w, v);
+    m_merger.setEdits(std::move(u));
+    m_edits_changed = true;
+}
+
 void MappingPipeline::takeRemoteEdits() {
     for (const std::shared_ptr<MapLink>& link : m_links)
         for (OccupancyGrid& u : link->takeRemoteEdits()) m_pending_remote.push_back(std::move(u));

@@ -72,11 +72,9 @@ public:
     // Sensor time of the last reading consumed.
     double stamp() const { return m_stamp; }
 
-    // Replaces U; takes effect at the next publication.
-    void setEdits(EditLayer u) {
-        m_merger.setEdits(std::move(u));
-        m_edits_changed = true;
-    }
+    // Replaces the local U (the operator's whole layer); takes effect at the next publication.
+    // The remote UIs' last U stays in force in the cells `u` leaves unedited.
+    void setEdits(EditLayer u);
     void applyEditChanges(std::span<const EditChange> c, double resolution) {
         m_merger.applyChanges(c, resolution);
         m_edits_changed = true;

@@ -120,6 +120,11 @@ private slots:
         QVERIFY(s.rates_hz.at("scan") > 1.9 && s.rates_hz.at("scan") < 2.1);  // 10 in 5 s
         QVERIFY(s.odometry_age >= 0.0 && s.odometry_age < 1.0);
         QCOMPARE(live.skippedLines(), std::size_t{2});
+        QCOMPARE(s.reconnects, std::uint64_t{0});
+        live.setConnection(false, "link lost; reconnecting");
+        live.setConnection(false, "connecting");
+        live.setConnection(true, "connected");
+        QCOMPARE(live.linkStatus()->reconnects, std::uint64_t{1});
         QVERIFY(live.warnings().empty());  // handed to the consumer at its next read
         live.next();
         QCOMPARE(live.warnings().size(), std::size_t{1});
@@ -164,6 +169,15 @@ private slots:
         QCOMPARE(int(at(*up.merged, 1.5, 1.1)), 100);
         QCOMPARE(int(at(*up.navigation, 1.5, 1.1)), 100);
         QCOMPARE(int(at(*up.merged, 1.5, 1.3)), int(mergeCell(at(*up.robot, 1.5, 1.3), 0).h));
+        // The operator's own whole layer (sent from the app) keeps the remote U where it has
+        // no edit of its own.
+        EditLayer local(info.resolution);
+        const WorldCell elsewhere = info.toWorldCell(info.worldToCell(3.5, 3.5));
+        local.set(elsewhere, kEditOccupied);
+        p.setEdits(local);
+        const MapUpdate mixed = p.publish();
+        QCOMPARE(int(at(*mixed.merged, 1.5, 1.1)), 100);
+        QCOMPARE(int(at(*mixed.merged, 3.5, 3.5)), 100);
         // The newer U (empty) replaces it.
         link->edits.push_back(OccupancyGrid(GridInfo{0.2, 0.0, 0.0, 20, 20}, 0));
         p.step();

@@ -13,6 +13,7 @@ set(AUGMAP_QML_TESTS
     tst_send_map.qml
     tst_main_smoke.qml
     tst_map_view.qml
+    tst_rosbridge_dialogs.qml
 )
 foreach(qml_test IN LISTS AUGMAP_QML_TESTS)
     get_filename_component(name ${qml_test} NAME_WE)

@@ -7,7 +7,8 @@ if(NOT AUGMAP_NODE)
     return()
 endif()
 
-set(rosbridge_server_cases latched rosapi edits unsubscribe throttle clients50 stalled malformed oversize)
+set(rosbridge_server_cases latched rosapi edits unsubscribe throttle clients50 stalled malformed oversize
+    readme)
 foreach(case ${rosbridge_server_cases})
     add_test(NAME tst_rosbridge_${case}
         COMMAND ${AUGMAP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tst_rosbridge_server.js ${case})

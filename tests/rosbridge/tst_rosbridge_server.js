@@ -26,6 +26,37 @@ async function callService(client, service, args = {}, id = 'call:' + service + 
 }
 
 const cases = {
+  // README.md's roslibjs example, taken from the README as it stands, against the lab scenario
+  // mapped in real time (/map_to_unity is not latched: the page sees the maps while they come):
+  // it shows the map (draw) and its addWall() puts a wall where the map is free.
+  async readme() {
+    const readme = fs.readFileSync(path.join(__dirname, '..', '..', 'README.md'), 'utf8');
+    const m = /A web page \(roslibjs\)[^\n]*\n+```js\n([\s\S]*?)```/.exec(readme);
+    assert.ok(m, 'README.md has the roslibjs example');
+    const lines = m[1].trimEnd().split('\n');
+    assert.ok(lines.length <= 10, 'ten lines: ' + lines.length);
+    const s = await serve('readme', ['--speed', '1']);
+    assert.ok(m[1].includes("'ws://127.0.0.1:9090'"));
+    const code = m[1].replace("'ws://127.0.0.1:9090'", JSON.stringify(s.url));
+    let shown = null;
+    const draw = (width, height, data) => { shown = { width, height, data }; };
+    const page = new Function('ROSLIB', 'draw', code + '\nreturn { ros, addWall };')(ROSLIB, draw);
+    const geometry = await L.nextMessage(mapTopic(page.ros, '/map'), 10000);  // where the cells are
+    const until = (pred, ms, what) => L.withTimeout((async () => { while (!pred()) await sleep(20); })(), ms, what);
+    await until(() => shown, 10000, 'draw() to show the map');
+    assert.strictEqual(shown.width, geometry.info.width);
+    assert.strictEqual(shown.data.length, shown.width * shown.height);
+    const w = shown.width;
+    let cell = -1;  // a free cell near the middle
+    for (let i = Math.floor(shown.data.length / 2); i < shown.data.length && cell < 0; ++i)
+      if (shown.data[i] >= 0 && shown.data[i] < 20) cell = i;
+    assert.ok(cell >= 0, 'a free cell');
+    const res = geometry.info.resolution, o = geometry.info.origin.position;
+    page.addWall(o.x + (cell % w) * res, o.y + Math.floor(cell / w) * res, res);
+    await until(() => shown.data[cell] === 100, 10000, 'the wall in the map draw() shows');
+    page.ros.close();
+  },
+
   // /map is latched: a subscriber that comes after the last publication still gets it (in
   // JSON, PNG, CBOR and cbor-raw); /map_to_unity is not latched.
   async latched() {
