@@ -26,6 +26,7 @@ bool RosbridgeService::serve(const QString& address, int port) {
     m_settings->setValue("rosbridge/port", port);
     m_settings->setValue("rosbridge/serve", true);
     if (m_server) {  // the old one first: a new one on the same port could not listen
+        m_server->close();  // now: the worker may hold it a little longer
         m_server.reset();
         m_url.clear();
         emit serverChanged();
@@ -62,6 +63,7 @@ void RosbridgeService::stopServing() {
     m_poll.stop();
     m_clients = 0;
     if (m_server) {
+        m_server->close();
         m_server.reset();
         m_url.clear();
         emit serverChanged();

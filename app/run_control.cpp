@@ -119,7 +119,7 @@ void RunControl::setServer(std::shared_ptr<RosbridgeServer> server) {
     MapperWorker* w = m_worker;
     QMetaObject::invokeMethod(
         w, [w, server = std::move(server)]() mutable { w->setServer(std::move(server)); },
-        Qt::BlockingQueuedConnection);
+        Qt::QueuedConnection);
 }
 
 void RunControl::resetPose(Pose2D pose, double stamp) {

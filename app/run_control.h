@@ -58,8 +58,7 @@ public:
     void sendChanges(EditChangesPtr changes, double resolution, quint64 revision);
     // The robot was at `pose` at sensor time `stamp` (now when negative).
     void resetPose(Pose2D pose, double stamp);
-    // Serves this run and the next ones through `server` (null: no longer). Returns once the
-    // worker holds it (or has let the old one go: its port is free again).
+    // Serves this run and the next ones through `server` (null: no longer).
     void setServer(std::shared_ptr<RosbridgeServer> server);
 
 signals:

@@ -195,6 +195,17 @@ public:
     }
     std::uint16_t port() const { return m_server ? m_server->serverPort() : 0; }
     void setRelayStream(bool relay) { m_options.relay_stream = relay; }
+    void close() {
+        if (m_server) m_server->close();
+        for (auto& [socket, client] : m_clients) {
+            QObject::disconnect(socket, nullptr, this, nullptr);
+            socket->abort();
+            socket->deleteLater();
+        }
+        m_clients.clear();
+        m_latched.clear();
+        updateStats();
+    }
 
     // Takes what the pipeline queued and sends it to the subscribers.
     void drain() {
@@ -849,6 +860,19 @@ bool RosbridgeServer::hasRemoteEdits() const {
 RosbridgeServerStats RosbridgeServer::stats() const {
     std::lock_guard lock(m_thread->inbox->mutex);
     return m_thread->inbox->stats;
+}
+
+void RosbridgeServer::close() {
+    std::promise<void> closed;
+    ServerCore* c = m_thread->core;
+    QMetaObject::invokeMethod(
+        c,
+        [c, &closed] {
+            c->close();
+            closed.set_value();
+        },
+        Qt::QueuedConnection);
+    closed.get_future().wait();
 }
 
 void RosbridgeServer::setRelayStream(bool relay) {

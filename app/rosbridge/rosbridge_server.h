@@ -56,6 +56,9 @@ public:
     // True when clients sent edits the pipeline has not taken yet.
     bool hasRemoteEdits() const;
     RosbridgeServerStats stats() const;
+    // Stops listening and drops every client, at once (returns once the port is free); what the
+    // pipeline still hands it is dropped. For the app, whose worker may hold it a little longer.
+    void close();
     // Serves the relayed stream or not from now on (the options' relay_stream): the app's server
     // outlives runs, of a log (relayed) and of a live robot (not: it publishes its own).
     void setRelayStream(bool relay);

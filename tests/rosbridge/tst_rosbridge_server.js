@@ -31,7 +31,7 @@ const cases = {
   // it shows the map (draw) and its addWall() puts a wall where the map is free.
   async readme() {
     const readme = fs.readFileSync(path.join(__dirname, '..', '..', 'README.md'), 'utf8');
-    const m = /A web page \(roslibjs\)[^\n]*\n+```js\n([\s\S]*?)```/.exec(readme);
+    const m = /A web page \(roslibjs\)[\s\S]*?```js\n([\s\S]*?)```/.exec(readme);
     assert.ok(m, 'README.md has the roslibjs example');
     const lines = m[1].trimEnd().split('\n');
     assert.ok(lines.length <= 10, 'ten lines: ' + lines.length);
