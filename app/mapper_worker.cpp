@@ -10,7 +10,7 @@ namespace augmap {
 namespace {
 constexpr qint64 kTickBudgetMs = 15;  // keep the worker's event loop responsive to edits
 constexpr std::size_t kMaxLiveAccuracyCells = 4'000'000;
-constexpr int kRemoteEditPollMs = 100;
+constexpr int kRemoteEditPollMs = 50;  // as augmap-cli checks its lingering server
 }  // namespace
 
 // The app's rosbridge server as a link of every pipeline the worker builds: the server outlives

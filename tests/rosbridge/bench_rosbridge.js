@@ -25,7 +25,8 @@ async function latency(url, edits) {
   const res = m0.info.resolution, o = m0.info.origin.position;
   // A different free cell each time (a filled cell enters the mapper's map: G keeps it).
   const free = [];
-  for (let i = 0; i < m0.data.length && free.length < edits; i += 9973) if (m0.data[i] === 0) free.push(i);
+  for (let i = 0; i < m0.data.length && free.length < edits; i += 997)
+    if (m0.data[i] >= 0 && m0.data[i] < 20) free.push(i);  // free (the odometry mapper: not always 0)
   const times = { none: [], cbor: [], png: [] };
   for (let k = 0; k < edits; ++k) {
     const x = free[k] % m0.info.width, y = Math.floor(free[k] / m0.info.width);
