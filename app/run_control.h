@@ -10,6 +10,7 @@
 namespace augmap {
 
 class MapperWorker;
+class RosbridgeServer;
 
 // Run control: owns the worker thread and drives it (start a source, play / pause, speed,
 // stop), and hands its snapshots on. Every source kind goes through start(SourceSpec): a new
@@ -74,6 +75,8 @@ public:
     void setClosureEnabled(int id, bool enabled);
     // The same for the closure of request `token`.
     void setRequestedClosureEnabled(quint64 token, bool enabled);
+    // Serves this run and the next ones through `server` (null: no longer).
+    void setServer(std::shared_ptr<RosbridgeServer> server);
 
 signals:
     void stateChanged();
