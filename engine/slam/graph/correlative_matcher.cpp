@@ -91,8 +91,9 @@ CorrelativeResult matchCorrelative(const LikelihoodField& field, std::span<const
     for (int a = 0; a < 2 * na + 1; ++a)
         for (int ix = -wc; ix <= wc; ix += block)
             for (int iy = -wc; iy <= wc; iy += block)
-                roots.push_back(
-                    {a, ix, iy, scoreCells(field, rot[static_cast<std::size_t>(a)], top, ix, iy)});
+                roots.push_back({a, ix, iy,
+                                 scoreCells(field, rot[static_cast<std::size_t>(a)], top, ix, iy) *
+                                     prior(a, ix, iy, block)});
     auto byScore = [](const Candidate& l, const Candidate& r) {
         if (l.score != r.score) return l.score > r.score;
         if (l.angle != r.angle) return l.angle < r.angle;
@@ -117,7 +118,8 @@ CorrelativeResult matchCorrelative(const LikelihoodField& field, std::span<const
                     if (ix > wc || iy > wc) continue;
                     kids.push_back(
                         {c.angle, ix, iy,
-                         scoreCells(field, rot[static_cast<std::size_t>(c.angle)], h - 1, ix, iy)});
+                         scoreCells(field, rot[static_cast<std::size_t>(c.angle)], h - 1, ix, iy) *
+                             prior(c.angle, ix, iy, s)});
                 }
             std::sort(kids.begin(), kids.end(), byScore);
             self(self, kids, h - 1);

@@ -21,7 +21,7 @@ struct MatchWindow {
 struct CorrelativeResult {
     bool found = false;  // a pose scoring at least the minimum score was found
     Pose2D pose;         // best pose (map frame), refined below the cell size
-    double score = 0.0;  // mean field value at the scan points, 0..1
+    double score = 0.0;  // mean field value at the scan points (0..1) times the prior factor
 };
 
 // Correlative scan matching after Olson (2009), multi-resolution by branch and bound over the
