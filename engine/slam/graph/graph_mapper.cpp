@@ -126,6 +126,19 @@ void GraphMapper::addForcedPoints(std::vector<Point2>& pts, const Pose2D& around
     pts.insert(pts.end(), add.begin(), add.end());
 }
 
+std::optional<Pose2D> GraphMapper::matchBetweenNodes(const NodeScan& ns, const Pose2D& odom) const {
+    if (m_between_field.empty() || m_graph.nodeCount() == 0) return std::nullopt;
+    const std::size_t last = m_graph.nodeCount() - 1;
+    const Pose2D rel = m_node_odom[last].between(odom);
+    const CorrelativeResult r = matchCorrelative(
+        m_between_field, ns.match, m_between_anchor.compose(rel),
+        {m_params.local_window, m_params.local_angle, m_params.local_translation_cost,
+         m_params.local_rotation_cost},
+        m_params.local_min_score);
+    if (!r.found) return std::nullopt;
+    return m_between_anchor.between(r.pose);
+}
+
 bool GraphMapper::addScan(const LaserScan& scan) {
     m_corrected.reset();
     NodeScan ns = prepare(scan);
@@ -137,7 +150,7 @@ bool GraphMapper::addScan(const LaserScan& scan) {
         m_map.draw(ns, m_start_pose, +1);
         m_drawn.push_back(m_start_pose);
         m_scans.push_back(std::move(ns));
-        m_records.push_back({scan.stamp, scan.odom, 0});
+        m_records.push_back({scan.stamp, scan.odom, 0, Pose2D{}});
         m_last_odom = scan.odom;
         ++m_updates;
         return true;
@@ -150,7 +163,7 @@ bool GraphMapper::addScan(const LaserScan& scan) {
     const bool due =
         m_force_node || m_moved >= m_params.node_distance || m_turned >= m_params.node_angle;
     if (!due) {
-        m_records.push_back({scan.stamp, scan.odom, last});
+        m_records.push_back({scan.stamp, scan.odom, last, matchBetweenNodes(ns, scan.odom)});
         return false;
     }
     m_force_node = false;
@@ -169,7 +182,9 @@ bool GraphMapper::addScan(const LaserScan& scan) {
     LikelihoodField field(m_params.resolution, m_params.field_sigma, ref, wide + 0.5);
     field.buildLevels(levelsFor(wide, m_params.resolution));
     CorrelativeResult r =
-        matchCorrelative(field, ns.match, predicted, {m_params.local_window, m_params.local_angle},
+        matchCorrelative(field, ns.match, predicted,
+                         {m_params.local_window, m_params.local_angle,
+                          m_params.local_translation_cost, m_params.local_rotation_cost},
                          m_params.local_min_score);
     if (!r.found || r.score < m_params.local_retry_score) {
         const CorrelativeResult w =
@@ -192,6 +207,11 @@ bool GraphMapper::addScan(const LaserScan& scan) {
         e.sigma_theta = m_params.odom_sigma_theta;
         m_last_score = 0.0;
     }
+    // The scans until the next node are matched to the same local map, seen from this node.
+    if (m_params.match_between_nodes) {
+        m_between_field = std::move(field);
+        m_between_anchor = pose;
+    }
     const std::size_t k = m_graph.addNode(pose);
     e.to = k;
     e.measured = m_graph.pose(last).between(pose);
@@ -202,7 +222,7 @@ bool GraphMapper::addScan(const LaserScan& scan) {
     m_map.draw(ns, pose, +1);
     m_drawn.push_back(pose);
     m_scans.push_back(std::move(ns));
-    m_records.push_back({scan.stamp, scan.odom, k});
+    m_records.push_back({scan.stamp, scan.odom, k, Pose2D{}});
     ++m_updates;
     if (++m_since_loop >= static_cast<std::size_t>(m_params.loop_every)) {
         m_since_loop = 0;
@@ -456,6 +476,8 @@ Pose2D GraphMapper::pose() const {
     if (m_corrected) return *m_corrected;
     if (m_graph.nodeCount() == 0) return m_start_pose;
     const std::size_t last = m_graph.nodeCount() - 1;
+    if (!m_records.empty() && m_records.back().node == last && m_records.back().matched)
+        return m_graph.pose(last).compose(*m_records.back().matched);
     return m_graph.pose(last).compose(m_node_odom[last].between(m_last_odom));
 }
 
@@ -479,6 +501,10 @@ std::vector<TimedPose> GraphMapper::trajectory() const {
             err = {pb.x - pred.x, pb.y - pred.y, normalizeAngle(pb.theta - pred.theta)};
         }
         for (std::size_t k = i; k < j; ++k) {
+            if (m_records[k].matched) {  // matched to the local map: rides with its node
+                out.push_back({m_records[k].stamp, pa.compose(*m_records[k].matched)});
+                continue;
+            }
             const double t = static_cast<double>(k - i) / static_cast<double>(j - i);
             const Pose2D pred = pa.compose(oa.between(m_records[k].odom));
             out.push_back({m_records[k].stamp,
@@ -525,9 +551,11 @@ void GraphMapper::mapOver(const OccupancyGrid& m, std::span<const std::size_t> e
         return;
     }
     m_map.setForced(std::move(forced));
+    m_between_field = {};  // built before the edits: the next node's local map has them
 }
 
 void GraphMapper::resetPose(const Pose2D& pose) {
+    m_between_field = {};  // the local map around a pose that went wrong
     if (m_graph.nodeCount() == 0) {
         m_start_pose = pose;
         return;

@@ -82,7 +82,11 @@ private:
         double stamp;
         Pose2D odom;
         std::size_t node;  // last node at or before this scan
+        // A scan between nodes matched to the local map: its pose seen from `node` (nodes
+        // themselves hold identity; nullopt = not matched, the trajectory follows odometry).
+        std::optional<Pose2D> matched;
     };
+    std::optional<Pose2D> matchBetweenNodes(const NodeScan& ns, const Pose2D& odom) const;
     NodeScan prepare(const LaserScan& scan) const;
     std::vector<Point2> worldPoints(std::size_t first, std::size_t last, std::size_t skip_from,
                                     const Pose2D& around, double range) const;
@@ -119,6 +123,8 @@ private:
     std::size_t m_since_loop = 0;
     int m_pending = 0;                   // consistent closures added since the last optimisation
     std::vector<Point2> m_prior_points;  // occupied cells of a resumed session's map
+    LikelihoodField m_between_field;     // the last node's local map, for the scans after it
+    Pose2D m_between_anchor;             // the last node's pose in that field's frame
 };
 
 // The graph mapper behind the Mapper interface.

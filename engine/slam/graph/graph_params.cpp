@@ -7,7 +7,7 @@ namespace augmap {
 
 namespace {
 
-enum class Range { NonNegative, Positive, AtLeastOne, Fraction };
+enum class Range { NonNegative, Positive, AtLeastOne, Fraction, Flag };
 
 struct Descriptor {
     const char* name;
@@ -49,6 +49,8 @@ constexpr Descriptor kParams[] = {
      "local matches scoring below are searched again wider"},
     {"wide_factor", &P::wide_factor, nullptr, Range::Positive,
      "the wider local search's size, times the normal one"},
+    {"match_between_nodes", nullptr, &P::match_between_nodes, Range::Flag,
+     "1: scans between nodes are matched to the local map (else they follow odometry)"},
     {"loop_min_path", &P::loop_min_path, nullptr, Range::NonNegative,
      "path back to a loop candidate, m"},
     {"loop_radius", &P::loop_radius, nullptr, Range::Positive,
@@ -120,6 +122,9 @@ void setGraphParam(GraphParams& p, std::string_view name, double value) {
             break;
         case Range::Fraction:
             if (value < 0 || value > 1) bad("must be in [0, 1]");
+            break;
+        case Range::Flag:
+            if (value != 0 && value != 1) bad("must be 0 or 1");
             break;
     }
     if (d.i) {

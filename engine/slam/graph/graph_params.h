@@ -21,10 +21,11 @@ struct GraphParams {
     double local_window = 0.4;   // local search: translation half-width, metres
     double local_angle = 0.25;   // local search: rotation half-width, radians
     double local_min_score = 0.35;        // below: the match is not trusted, odometry is used
-    double local_translation_cost = 0.2;  // local search: prior towards the odometry, 1/m^2
-    double local_rotation_cost = 0.5;     // ... 1/rad^2
+    double local_translation_cost = 1.0;  // local search: prior towards the odometry, 1/m^2
+    double local_rotation_cost = 1.0;     // ... 1/rad^2
     double local_retry_score = 0.5;       // below: searched again in a window wide_factor as wide
     double wide_factor = 3.0;             // (odometry that slipped or turned badly)
+    int match_between_nodes = 1;          // 1: scans between nodes are matched to the local map too
     double loop_min_path = 10.0;      // a node is a loop candidate this many metres of path back
     double loop_radius = 4.0;         // candidates lie this close to the current estimate, metres
     int loop_nodes = 10;              // nodes each side of the candidate forming the loop map
@@ -34,7 +35,7 @@ struct GraphParams {
     double loop_angle = 0.35;         // loop search: rotation half-width, radians
     double loop_min_score = 0.55;     // a loop match must score at least this
     int loop_every = 2;               // nodes between loop searches
-    int optimize_every = 10;          // consistent closures gathered before optimising them
+    int optimize_every = 3;           // consistent closures gathered before optimising them
     double gate_translation = 0.4;    // consistency: innovation allowed at zero path, metres
     double gate_rate = 0.06;          // ... plus this much per metre of path between the nodes
     double check_translation = 0.25;  // after optimising, a closure's residual must stay below
