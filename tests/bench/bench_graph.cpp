@@ -56,10 +56,11 @@ int main(int argc, char** argv) {
             }
         }
     } catch (const std::exception& e) {
-        std::fprintf(stderr,
-                     "bench_graph: %s\nusage: bench_graph [--log PATH] [--trajectory OUT] "
-                     "[--nodes OUT] [--fov-deg DEG] [--param NAME=VALUE]... [--verbose] [--list-params]\n",
-                     e.what());
+        std::fprintf(
+            stderr,
+            "bench_graph: %s\nusage: bench_graph [--log PATH] [--trajectory OUT] "
+            "[--nodes OUT] [--fov-deg DEG] [--param NAME=VALUE]... [--verbose] [--list-params]\n",
+            e.what());
         return 2;
     }
     const auto wall0 = std::chrono::steady_clock::now();

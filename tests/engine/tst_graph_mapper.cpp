@@ -220,16 +220,77 @@ private slots:
     }
 
     void deterministic() {
+        // The odometry chain, and the defaults (nodes matched to the local map, the scans
+        // between nodes matched too, closures): two runs agree to the bit.
         const Sim& sc = ringSim();
-        GraphMapper a{chained()}, b{chained()};
-        const Run ra = runRing(a, sc), rb = runRing(b, sc);
-        QCOMPARE(ra.trajectory.size(), rb.trajectory.size());
-        for (std::size_t i = 0; i < ra.trajectory.size(); ++i) {
-            QCOMPARE(ra.trajectory[i].pose.x, rb.trajectory[i].pose.x);
-            QCOMPARE(ra.trajectory[i].pose.theta, rb.trajectory[i].pose.theta);
+        for (const GraphParams& p : {chained(), GraphParams{}}) {
+            GraphMapper a{p}, b{p};
+            const Run ra = runRing(a, sc), rb = runRing(b, sc);
+            QCOMPARE(ra.trajectory.size(), rb.trajectory.size());
+            for (std::size_t i = 0; i < ra.trajectory.size(); ++i) {
+                QCOMPARE(ra.trajectory[i].pose.x, rb.trajectory[i].pose.x);
+                QCOMPARE(ra.trajectory[i].pose.y, rb.trajectory[i].pose.y);
+                QCOMPARE(ra.trajectory[i].pose.theta, rb.trajectory[i].pose.theta);
+            }
+            QVERIFY(ra.map.data() == rb.map.data());
+            QCOMPARE(a.closures().size(), b.closures().size());
         }
-        QVERIFY(ra.map.data() == rb.map.data());
-        QCOMPARE(a.closures().size(), b.closures().size());
+    }
+
+    void scanMatchingClosesTheSimulatedLoop() {
+        // The defaults (scan matching, scans between nodes matched, closures): the ring closes
+        // to under 12 cm, and its closures keep it there. Known limit: with anisotropic match
+        // weights (seq_anisotropy > 1) one closure folds this ring (ATE 0.65-0.70 m against
+        // 0.09 m without closures; the defaults before 2026-12-18 did the same, 0.71 m), so
+        // they are not the default: see BENCHMARKS.md.
+        const Sim& sc = ringSim();
+        GraphParams p;
+        GraphParams open = p;
+        open.loop_min_score = 1.0;  // no automatic closure can score this
+        GraphMapper m{p}, o{open};
+        const Run r = runRing(m, sc), ro = runRing(o, sc);
+        qInfo("ring, scan matching: %zu nodes, %zu closures, ATE %.3f m (without closures %.3f m)",
+              m.nodeCount(), m.closures().size(), r.ate, ro.ate);
+        QVERIFY(m.closures().size() >= 3);
+        QVERIFY(o.closures().empty());
+        QVERIFY(r.ate < 0.12);
+        QVERIFY(r.ate <= ro.ate);
+    }
+
+    void weakMatchDirectionIsLooselyWeighted() {
+        // Two long parallel walls (a bare corridor along x): the score is flat along x and
+        // sharp across it.
+        std::vector<Point2> ref;
+        for (int i = 0; i < 200; ++i) {
+            ref.push_back({0.025 + 0.05 * i, -0.975});
+            ref.push_back({0.025 + 0.05 * i, 1.025});
+        }
+        LikelihoodField f(0.05, 0.06, ref, 1.0);
+        std::vector<Point2> scan;
+        for (int i = 60; i < 140; ++i) {
+            scan.push_back({0.05 * i - 5.0, -1.0});
+            scan.push_back({0.05 * i - 5.0, 1.0});
+        }
+        const Curvature k = translationCurvature(f, scan, {5.0, 0.025, 0.0}, 0.05);
+        QVERIFY2(k.yy > 50.0 * std::abs(k.xx), qPrintable(QString("%1 %2").arg(k.xx).arg(k.yy)));
+        // An edge weighted 4x looser along x than across: the same residual costs 4x fewer
+        // sigmas along the corridor.
+        PoseGraph g;
+        g.addNode({0, 0, 0});
+        g.addNode({1.1, 0, 0});
+        g.addNode({1.0, 0.1, 0});
+        GraphEdge along;
+        along.from = 0;
+        along.to = 1;
+        along.measured = {1.0, 0, 0};
+        along.sigma_xy = 0.01;
+        along.sqrt_info_xy = {1.0 / 0.04, 0.0, 1.0 / 0.01};
+        GraphEdge across = along;
+        across.to = 2;
+        g.addEdge(along);
+        g.addEdge(across);
+        QCOMPARE(g.residualSigmas(0), 0.1 / 0.04);
+        QCOMPARE(g.residualSigmas(1), 0.1 / 0.01);
     }
 
     void closesTheSimulatedLoop() {

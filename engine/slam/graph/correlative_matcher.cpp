@@ -43,6 +43,19 @@ double scoreAt(const LikelihoodField& field, std::span<const Point2> points, con
     return sum / static_cast<double>(points.size());
 }
 
+Curvature translationCurvature(const LikelihoodField& field, std::span<const Point2> points,
+                               const Pose2D& pose, double h) {
+    auto f = [&](double dx, double dy) {
+        return scoreAt(field, points, {pose.x + dx, pose.y + dy, pose.theta});
+    };
+    const double c = f(0, 0);
+    Curvature k;
+    k.xx = -(f(h, 0) - 2 * c + f(-h, 0)) / (h * h);
+    k.yy = -(f(0, h) - 2 * c + f(0, -h)) / (h * h);
+    k.xy = -(f(h, h) - f(h, -h) - f(-h, h) + f(-h, -h)) / (4 * h * h);
+    return k;
+}
+
 CorrelativeResult matchCorrelative(const LikelihoodField& field, std::span<const Point2> points,
                                    const Pose2D& init, const MatchWindow& window,
                                    double min_score) {

@@ -36,6 +36,15 @@ CorrelativeResult matchCorrelative(const LikelihoodField& field, std::span<const
 // Mean interpolated field value of `points` (robot frame) at `pose`.
 double scoreAt(const LikelihoodField& field, std::span<const Point2> points, const Pose2D& pose);
 
+// Curvature of the score at `pose` over translation (world frame): minus the Hessian of
+// scoreAt in x and y by central differences of step `h`, as {xx, xy, yy}. Large along
+// directions the scan pins down, near zero along a bare corridor.
+struct Curvature {
+    double xx = 0.0, xy = 0.0, yy = 0.0;
+};
+Curvature translationCurvature(const LikelihoodField& field, std::span<const Point2> points,
+                               const Pose2D& pose, double h);
+
 // Levels a window of half-width `xy` needs on a field of `resolution` (at most 8).
 int levelsFor(double xy, double resolution);
 

@@ -126,15 +126,41 @@ void GraphMapper::addForcedPoints(std::vector<Point2>& pts, const Pose2D& around
     pts.insert(pts.end(), add.begin(), add.end());
 }
 
+std::array<double, 3> GraphMapper::matchWeight(const LikelihoodField& field, const NodeScan& ns,
+                                               const Pose2D& pose) const {
+    // The score's curvature in the node's frame: the direction it pins down best gets
+    // seq_sigma_xy, the weakest one up to seq_anisotropy times that (a bare corridor's length).
+    const Curvature w = translationCurvature(field, ns.match, pose, m_params.resolution);
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    // H_node = R^T H_world R.
+    const double a = c * c * w.xx + 2 * c * s * w.xy + s * s * w.yy;
+    const double b = -c * s * w.xx + (c * c - s * s) * w.xy + c * s * w.yy;
+    const double d = s * s * w.xx - 2 * c * s * w.xy + c * c * w.yy;
+    const double mean = 0.5 * (a + d), dev = std::hypot(0.5 * (a - d), b);
+    const double lmax = mean + dev, lmin = mean - dev;
+    if (!(lmax > 0.0)) return {0.0, 0.0, 0.0};  // no curvature: isotropic sigma
+    const double floor = lmax / (m_params.seq_anisotropy * m_params.seq_anisotropy);
+    // Eigenvectors of [a b; b d]; information = (1/sigma^2) (H clamped) / lmax.
+    const double ang = 0.5 * std::atan2(2 * b, a - d);
+    const double ca = std::cos(ang), sa = std::sin(ang);
+    const double l1 = lmax / lmax, l2 = std::max(lmin, floor) / lmax;
+    const double k = 1.0 / (m_params.seq_sigma_xy * m_params.seq_sigma_xy);
+    const double i00 = k * (l1 * ca * ca + l2 * sa * sa), i01 = k * (l1 - l2) * ca * sa,
+                 i11 = k * (l1 * sa * sa + l2 * ca * ca);
+    // Upper Cholesky: I = L^T L with L = [l00 l01; 0 l11].
+    const double l00 = std::sqrt(i00), l01 = i01 / l00;
+    return {l00, l01, std::sqrt(std::max(1e-12, i11 - l01 * l01))};
+}
+
 std::optional<Pose2D> GraphMapper::matchBetweenNodes(const NodeScan& ns, const Pose2D& odom) const {
     if (m_between_field.empty() || m_graph.nodeCount() == 0) return std::nullopt;
     const std::size_t last = m_graph.nodeCount() - 1;
     const Pose2D rel = m_node_odom[last].between(odom);
-    const CorrelativeResult r = matchCorrelative(
-        m_between_field, ns.match, m_between_anchor.compose(rel),
-        {m_params.local_window, m_params.local_angle, m_params.local_translation_cost,
-         m_params.local_rotation_cost},
-        m_params.local_min_score);
+    const CorrelativeResult r =
+        matchCorrelative(m_between_field, ns.match, m_between_anchor.compose(rel),
+                         {m_params.local_window, m_params.local_angle,
+                          m_params.local_translation_cost, m_params.local_rotation_cost},
+                         m_params.local_min_score);
     if (!r.found) return std::nullopt;
     return m_between_anchor.between(r.pose);
 }
@@ -201,6 +227,7 @@ bool GraphMapper::addScan(const LaserScan& scan) {
         pose = r.pose;
         e.sigma_xy = m_params.seq_sigma_xy;
         e.sigma_theta = m_params.seq_sigma_theta;
+        if (m_params.seq_anisotropy > 1.0) e.sqrt_info_xy = matchWeight(field, ns, pose);
         m_last_score = r.score;
     } else {
         e.sigma_xy = m_params.odom_sigma_xy;
@@ -323,11 +350,7 @@ std::optional<int> GraphMapper::verifyAndAdd(std::size_t from, std::size_t to,
         }
         // Chain constraints, in their own sigmas: a closure that only fits by tearing the
         // chain somewhere is not consistent with it.
-        auto sigmas = [&](std::size_t ed) {
-            const GraphEdge& g = m_graph.edge(ed);
-            const Pose2D r = m_graph.residual(ed);
-            return std::max(std::hypot(r.x, r.y) / g.sigma_xy, std::abs(r.theta) / g.sigma_theta);
-        };
+        auto sigmas = [&](std::size_t ed) { return m_graph.residualSigmas(ed); };
         std::vector<double> chain_before(m_graph.edges().size(), 0.0);
         for (std::size_t ed = 0; ed < edge; ++ed)
             if (m_graph.edge(ed).enabled && !m_graph.edge(ed).robust) chain_before[ed] = sigmas(ed);

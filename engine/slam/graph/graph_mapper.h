@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -87,6 +88,8 @@ private:
         std::optional<Pose2D> matched;
     };
     std::optional<Pose2D> matchBetweenNodes(const NodeScan& ns, const Pose2D& odom) const;
+    std::array<double, 3> matchWeight(const LikelihoodField& field, const NodeScan& ns,
+                                      const Pose2D& pose) const;
     NodeScan prepare(const LaserScan& scan) const;
     std::vector<Point2> worldPoints(std::size_t first, std::size_t last, std::size_t skip_from,
                                     const Pose2D& around, double range) const;

@@ -81,6 +81,8 @@ constexpr Descriptor kParams[] = {
     {"seq_sigma_xy", &P::seq_sigma_xy, nullptr, Range::Positive, "scan-match constraint sigma, m"},
     {"seq_sigma_theta", &P::seq_sigma_theta, nullptr, Range::Positive,
      "scan-match constraint sigma, rad"},
+    {"seq_anisotropy", &P::seq_anisotropy, nullptr, Range::AtLeastOne,
+     "scan-match sigma along its weakest direction, times seq_sigma_xy (1 = isotropic)"},
     {"odom_sigma_xy", &P::odom_sigma_xy, nullptr, Range::Positive, "odometry constraint sigma, m"},
     {"odom_sigma_theta", &P::odom_sigma_theta, nullptr, Range::Positive,
      "odometry constraint sigma, rad"},

@@ -40,10 +40,11 @@ struct GraphParams {
     double gate_rate = 0.06;          // ... plus this much per metre of path between the nodes
     double check_translation = 0.25;  // after optimising, a closure's residual must stay below
     double check_rotation = 0.06;     // ... (radians)
-    double check_sigmas = 4.0;   // ... and no chain constraint may end up more sigmas off than this
-    double seq_sigma_xy = 0.03;  // scan-to-local-map constraint: sigma, metres
-    double seq_sigma_theta = 0.01;     // ... radians
-    double odom_sigma_xy = 0.2;        // odometry-only constraint (match not trusted): sigma, m
+    double check_sigmas = 4.0;  // ... and no chain constraint may end up more sigmas off than this
+    double seq_sigma_xy = 0.015;     // scan-to-local-map constraint: sigma, metres
+    double seq_sigma_theta = 0.005;  // ... radians
+    double seq_anisotropy = 1.0;  // ... up to this many times seq_sigma_xy where the match is weak
+    double odom_sigma_xy = 0.2;   // odometry-only constraint (match not trusted): sigma, m
     double odom_sigma_theta = 0.1;     // ... radians
     double loop_sigma_xy = 0.05;       // loop constraint: sigma, metres
     double loop_sigma_theta = 0.02;    // ... radians

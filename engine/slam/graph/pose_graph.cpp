@@ -2,6 +2,8 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -18,8 +20,15 @@ T wrapAngle(const T& a) {
 }
 
 // Residual of a relative constraint, weighted by its standard deviations.
+// Upper-triangular translation weight of an edge: its square-root information, or 1 / sigma.
+std::array<double, 3> translationWeight(const GraphEdge& e) {
+    if (e.sqrt_info_xy[0] > 0.0 && e.sqrt_info_xy[2] > 0.0) return e.sqrt_info_xy;
+    return {1.0 / e.sigma_xy, 0.0, 1.0 / e.sigma_xy};
+}
+
 struct RelativeCost {
-    RelativeCost(const Pose2D& m, double sxy, double st) : z(m), wxy(1.0 / sxy), wt(1.0 / st) {}
+    RelativeCost(const Pose2D& m, const std::array<double, 3>& l, double st)
+        : z(m), L(l), wt(1.0 / st) {}
     template <typename T>
     bool operator()(const T* a, const T* b, T* r) const {
         using std::cos;
@@ -30,13 +39,15 @@ struct RelativeCost {
         // Error expressed in the measured frame.
         const double cz = std::cos(z.theta), sz = std::sin(z.theta);
         const T ex = px - T(z.x), ey = py - T(z.y);
-        r[0] = T(wxy) * (T(cz) * ex + T(sz) * ey);
-        r[1] = T(wxy) * (T(-sz) * ex + T(cz) * ey);
+        const T mx = T(cz) * ex + T(sz) * ey, my = T(-sz) * ex + T(cz) * ey;
+        r[0] = T(L[0]) * mx + T(L[1]) * my;
+        r[1] = T(L[2]) * my;
         r[2] = T(wt) * wrapAngle(b[2] - a[2] - T(z.theta));
         return true;
     }
     Pose2D z;
-    double wxy, wt;
+    std::array<double, 3> L;
+    double wt;
 };
 
 struct PriorCost {
@@ -71,6 +82,14 @@ Pose2D PoseGraph::residual(std::size_t edge) const {
     return e.measured.between(m_poses[e.from].between(m_poses[e.to]));
 }
 
+double PoseGraph::residualSigmas(std::size_t edge) const {
+    const GraphEdge& e = m_edges.at(edge);
+    const Pose2D r = residual(edge);
+    const std::array<double, 3> L = translationWeight(e);
+    const double t = std::hypot(L[0] * r.x + L[1] * r.y, L[2] * r.y);
+    return std::max(t, std::abs(r.theta) / e.sigma_theta);
+}
+
 OptimizeReport PoseGraph::optimize(int max_iterations) {
     OptimizeReport rep;
     if (m_poses.size() < 2) return rep;
@@ -87,7 +106,7 @@ OptimizeReport PoseGraph::optimize(int max_iterations) {
     for (const GraphEdge& e : m_edges) {
         if (!e.enabled) continue;
         auto* cost = new ceres::AutoDiffCostFunction<RelativeCost, 3, 3, 3>(
-            new RelativeCost(e.measured, e.sigma_xy, e.sigma_theta));
+            new RelativeCost(e.measured, translationWeight(e), e.sigma_theta));
         ceres::LossFunction* loss = e.robust ? new ceres::HuberLoss(m_huber) : nullptr;
         problem.AddResidualBlock(cost, loss, &x[3 * e.from], &x[3 * e.to]);
     }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -13,6 +14,9 @@ struct GraphEdge {
     std::size_t from = 0, to = 0;
     Pose2D measured;
     double sigma_xy = 0.05, sigma_theta = 0.02;
+    // Translation weight in the measured frame when anisotropic: upper-triangular square root
+    // of the information {l00, l01, l11} (residual = L e); all zero = isotropic 1 / sigma_xy.
+    std::array<double, 3> sqrt_info_xy{0.0, 0.0, 0.0};
     bool robust = false;  // loop constraints: Huber loss, so one bad edge cannot fold the graph
     bool enabled = true;
 };
@@ -54,6 +58,8 @@ public:
 
     // The edge's error at the current poses: measured^-1 (+) (from^-1 (+) to).
     Pose2D residual(std::size_t edge) const;
+    // The residual in standard deviations: the larger of the weighted translation and rotation.
+    double residualSigmas(std::size_t edge) const;
     // Optimises every node from the current estimate (warm start).
     OptimizeReport optimize(int max_iterations = 30);
 
