@@ -240,9 +240,10 @@ private slots:
     void scanMatchingClosesTheSimulatedLoop() {
         // The defaults (scan matching, scans between nodes matched, closures): the ring closes
         // to under 12 cm, and its closures keep it there. Known limit: with anisotropic match
-        // weights (seq_anisotropy > 1) one closure folds this ring (ATE 0.65-0.70 m against
-        // 0.09 m without closures; the defaults before 2026-12-18 did the same, 0.71 m), so
-        // they are not the default: see BENCHMARKS.md.
+        // weights (seq_anisotropy > 1) a false closure 2.2 m along a corridor passes the gate
+        // and the residual check and folds this ring (ATE 0.65-0.70 m against 0.09 m without
+        // closures; the defaults before 2026-12-18 did the same, 0.71 m), so they are not the
+        // default: see BENCHMARKS.md.
         const Sim& sc = ringSim();
         GraphParams p;
         GraphParams open = p;
