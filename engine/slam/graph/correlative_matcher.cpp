@@ -43,6 +43,19 @@ double scoreAt(const LikelihoodField& field, std::span<const Point2> points, con
     return sum / static_cast<double>(points.size());
 }
 
+Curvature translationCurvature(const LikelihoodField& field, std::span<const Point2> points,
+                               const Pose2D& pose, double h) {
+    auto f = [&](double dx, double dy) {
+        return scoreAt(field, points, {pose.x + dx, pose.y + dy, pose.theta});
+    };
+    const double c = f(0, 0);
+    Curvature k;
+    k.xx = -(f(h, 0) - 2 * c + f(-h, 0)) / (h * h);
+    k.yy = -(f(0, h) - 2 * c + f(0, -h)) / (h * h);
+    k.xy = -(f(h, h) - f(h, -h) - f(-h, h) + f(-h, -h)) / (4 * h * h);
+    return k;
+}
+
 CorrelativeResult matchCorrelative(const LikelihoodField& field, std::span<const Point2> points,
                                    const Pose2D& init, const MatchWindow& window,
                                    double min_score) {
@@ -91,8 +104,9 @@ CorrelativeResult matchCorrelative(const LikelihoodField& field, std::span<const
     for (int a = 0; a < 2 * na + 1; ++a)
         for (int ix = -wc; ix <= wc; ix += block)
             for (int iy = -wc; iy <= wc; iy += block)
-                roots.push_back(
-                    {a, ix, iy, scoreCells(field, rot[static_cast<std::size_t>(a)], top, ix, iy)});
+                roots.push_back({a, ix, iy,
+                                 scoreCells(field, rot[static_cast<std::size_t>(a)], top, ix, iy) *
+                                     prior(a, ix, iy, block)});
     auto byScore = [](const Candidate& l, const Candidate& r) {
         if (l.score != r.score) return l.score > r.score;
         if (l.angle != r.angle) return l.angle < r.angle;
@@ -117,7 +131,8 @@ CorrelativeResult matchCorrelative(const LikelihoodField& field, std::span<const
                     if (ix > wc || iy > wc) continue;
                     kids.push_back(
                         {c.angle, ix, iy,
-                         scoreCells(field, rot[static_cast<std::size_t>(c.angle)], h - 1, ix, iy)});
+                         scoreCells(field, rot[static_cast<std::size_t>(c.angle)], h - 1, ix, iy) *
+                             prior(c.angle, ix, iy, s)});
                 }
             std::sort(kids.begin(), kids.end(), byScore);
             self(self, kids, h - 1);

@@ -21,7 +21,7 @@ struct MatchWindow {
 struct CorrelativeResult {
     bool found = false;  // a pose scoring at least the minimum score was found
     Pose2D pose;         // best pose (map frame), refined below the cell size
-    double score = 0.0;  // mean field value at the scan points, 0..1
+    double score = 0.0;  // mean field value at the scan points (0..1) times the prior factor
 };
 
 // Correlative scan matching after Olson (2009), multi-resolution by branch and bound over the
@@ -35,6 +35,15 @@ CorrelativeResult matchCorrelative(const LikelihoodField& field, std::span<const
 
 // Mean interpolated field value of `points` (robot frame) at `pose`.
 double scoreAt(const LikelihoodField& field, std::span<const Point2> points, const Pose2D& pose);
+
+// Curvature of the score at `pose` over translation (world frame): minus the Hessian of
+// scoreAt in x and y by central differences of step `h`, as {xx, xy, yy}. Large along
+// directions the scan pins down, near zero along a bare corridor.
+struct Curvature {
+    double xx = 0.0, xy = 0.0, yy = 0.0;
+};
+Curvature translationCurvature(const LikelihoodField& field, std::span<const Point2> points,
+                               const Pose2D& pose, double h);
 
 // Levels a window of half-width `xy` needs on a field of `resolution` (at most 8).
 int levelsFor(double xy, double resolution);
