@@ -133,6 +133,14 @@ private:
         m_retry->start(m_options.reconnect_ms);
     }
 
+    // A string member of a frame or message, "" when absent or not a string (json::value()
+    // would throw type_error for a number, which a frame from the robot must not do to us).
+    static std::string textOf(const nlohmann::json& obj, const char* key) {
+        if (!obj.is_object()) return {};
+        const auto it = obj.find(key);
+        return it != obj.end() && it->is_string() ? it->get<std::string>() : std::string();
+    }
+
     void handle(bool binary, std::string_view bytes) {
         ros::Frame f;
         try {
@@ -144,8 +152,8 @@ private:
         const auto op = f.doc.find("op");
         if (op == f.doc.end() || !op->is_string()) return;
         if (*op == "status") {
-            if (f.doc.value("level", "") == "error")
-                m_live->warn(m_options.url + ": " + f.doc.value("msg", std::string()));
+            if (textOf(f.doc, "level") == "error")
+                m_live->warn(m_options.url + ": " + textOf(f.doc, "msg"));
             return;
         }
         if (*op == "png") {
@@ -153,7 +161,7 @@ private:
             return;
         }
         if (*op != "publish") return;
-        const std::string topic = f.doc.value("topic", "");
+        const std::string topic = textOf(f.doc, "topic");
         const auto msg = f.doc.find("msg");
         if (msg == f.doc.end()) return;
         if (!m_style) {
@@ -170,9 +178,9 @@ private:
             } else if (topic == m_options.odom_topic) {
                 const Odometry o = ros::readOdometry(*msg);
                 std::string parent, child;
-                if (auto h = msg->find("header"); h != msg->end() && h->is_object())
-                    parent = ros::frameName(h->value("frame_id", ""));
-                child = ros::frameName(msg->value("child_frame_id", ""));
+                if (auto h = msg->find("header"); h != msg->end())
+                    parent = ros::frameName(textOf(*h, "frame_id"));
+                child = ros::frameName(textOf(*msg, "child_frame_id"));
                 m_assembler.onOdometry(o, parent, child);
             } else if (topic == m_options.imu_topic) {
                 m_assembler.onImu(ros::readImu(*msg));

@@ -135,11 +135,6 @@ struct QueuedFrame {
     qint64 bytes = 0;
 };
 
-struct Fragments {
-    std::vector<std::optional<std::string>> parts;
-    std::size_t received = 0, bytes = 0;
-};
-
 enum Level { kInfo = 0, kWarning = 1, kError = 2, kNone = 3 };
 
 struct Client {
@@ -150,7 +145,7 @@ struct Client {
     std::uint64_t dropped_unreported = 0;
     int level = kError;
     std::set<std::string> advertised;
-    std::map<std::string, Fragments> fragments;
+    ros::FragmentAssembler fragments{0, kMaxFragmentSets};  // limit set when connected
     std::uint64_t next_sub = 0;
 };
 
@@ -467,6 +462,8 @@ private:
             socket->setMaxAllowedIncomingFrameSize(qt_limit);
             auto client = std::make_unique<Client>();
             client->socket = socket;
+            client->fragments =
+                ros::FragmentAssembler(m_options.max_message_bytes, kMaxFragmentSets);
             m_clients.emplace(socket, std::move(client));
             QObject::connect(socket, &QWebSocket::textMessageReceived, this,
                              [this, socket](const QString& text) { onText(socket, text); });
@@ -706,42 +703,8 @@ private:
     }
 
     void fragment(Client& c, const nlohmann::json& doc) {
-        const std::string id = ros::stringField(doc, "id").value_or("");
-        const std::int64_t total = ros::integerField(doc, "total", -1, 1, 1'000'000);
-        const std::int64_t num = ros::integerField(doc, "num", -1, 0, 1'000'000);
-        const std::optional<std::string> data = ros::stringField(doc, "data");
-        if (total < 1 || num < 0 || !data)
-            throw ros::FrameError("a fragment needs id, data, num and total");
-        if (num >= total) throw ros::FrameError("fragment num is not below total");
-        auto it = c.fragments.find(id);
-        if (it == c.fragments.end()) {
-            if (c.fragments.size() >= kMaxFragmentSets)
-                throw ros::FrameError("too many unfinished fragment sets");
-            it = c.fragments.emplace(id, Fragments{}).first;
-            it->second.parts.resize(static_cast<std::size_t>(total));
-        }
-        Fragments& set = it->second;
-        if (set.parts.size() != static_cast<std::size_t>(total)) {
-            c.fragments.erase(it);
-            throw ros::FrameError("fragment " + id + ": total changed");
-        }
-        auto& part = set.parts[static_cast<std::size_t>(num)];
-        if (!part) {
-            set.bytes += data->size();
-            ++set.received;
-            part = *data;
-        }
-        if (set.bytes > m_options.max_message_bytes) {
-            const std::size_t n = set.bytes;
-            c.fragments.erase(it);
-            throw ros::FrameError("fragments " + id + ": " + tooLarge(n));
-        }
-        if (set.received < set.parts.size()) return;
-        std::string whole;
-        whole.reserve(set.bytes);
-        for (const auto& p : set.parts) whole += *p;
-        c.fragments.erase(it);
-        handleText(c, whole, false);
+        if (std::optional<std::string> whole = c.fragments.add(doc))
+            handleText(c, *whole, false);
     }
 
     void setLevel(Client& c, const nlohmann::json& doc, const std::string&) {

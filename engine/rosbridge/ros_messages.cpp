@@ -303,6 +303,10 @@ GridIn readOccupancyGrid(const json& msg, const std::vector<std::int8_t>* data) 
     if (const json* q = optionalMember(origin, "orientation"))
         in.yaw = yawOf(*q, "info.origin.orientation");
     in.frame_id = frameOf(msg, "");
+    // The grid's own limits (resolution 1e-6..1e6 m, 2^24 cells a side, origin within 2^30
+    // cells), as a MessageError: the OccupancyGrid constructor would throw invalid_argument,
+    // which no link catches.
+    if (const std::string e = gi.geometryError(); !e.empty()) fail("info", e);
     const std::size_t cells = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     if (static_cast<double>(width) * height > 1e9) fail("info", "describes more than 1e9 cells");
     std::vector<std::int8_t> values;

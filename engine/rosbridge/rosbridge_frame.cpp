@@ -52,7 +52,7 @@ Frame parseJsonFrame(std::string_view text) {
     };
     try {
         f.doc = json::parse(text.begin(), text.end(), cb);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // syntax errors, and numbers out of range (1e400)
         throw FrameError(std::string("malformed JSON: ") + e.what());
     }
     if (!f.doc.is_object()) throw FrameError("the frame is not a JSON object");
@@ -89,6 +89,49 @@ std::int64_t integerField(const json& doc, const char* key, std::int64_t fallbac
         throw FrameError(std::string("\"") + key + "\" must be a whole number in " +
                          std::to_string(lo) + ".." + std::to_string(hi));
     return static_cast<std::int64_t>(v);
+}
+
+std::optional<std::string> FragmentAssembler::add(const json& doc) {
+    const std::string id = stringField(doc, "id").value_or("");
+    const std::int64_t total = integerField(doc, "total", -1, 1, kMaxParts);
+    const std::int64_t num = integerField(doc, "num", -1, 0, kMaxParts);
+    std::optional<std::string> data = stringField(doc, "data");
+    if (total < 1 || num < 0 || !data) throw FrameError("a fragment needs id, data, num and total");
+    if (num >= total) throw FrameError("fragment num is not below total");
+    auto it = m_sets.find(id);
+    if (it == m_sets.end()) {
+        if (m_sets.size() >= m_max_sets) throw FrameError("too many unfinished fragment sets");
+        it = m_sets.emplace(id, Set{}).first;
+        it->second.total = total;
+    }
+    Set& set = it->second;
+    if (set.total != total) {
+        m_sets.erase(it);
+        throw FrameError("fragment " + id + ": total changed");
+    }
+    if (!set.parts.count(num)) {
+        set.bytes += data->size() + kPartOverhead;
+        if (set.bytes > m_max_bytes) {
+            const std::size_t n = set.bytes;
+            m_sets.erase(it);
+            throw FrameError("fragments " + id + ": message of " + std::to_string(n) +
+                             " bytes is larger than the limit of " +
+                             std::to_string(m_max_bytes) + " bytes");
+        }
+        set.parts.emplace(num, std::move(*data));
+    }
+    if (static_cast<std::int64_t>(set.parts.size()) < set.total) return std::nullopt;
+    std::string whole;
+    whole.reserve(set.bytes);
+    for (const auto& [n, part] : set.parts) whole += part;
+    m_sets.erase(it);
+    return whole;
+}
+
+std::size_t FragmentAssembler::heldBytes() const {
+    std::size_t n = 0;
+    for (const auto& [id, set] : m_sets) n += set.bytes;
+    return n;
 }
 
 }  // namespace augmap::ros

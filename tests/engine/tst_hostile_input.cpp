@@ -7,6 +7,11 @@
 #include <unistd.h>
 #include <zlib.h>
 #include <QtTest>
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/allocator_interface.h>
+#else
+#include <malloc.h>
+#endif
 
 #include <chrono>
 #include <filesystem>
@@ -24,6 +29,8 @@
 #include "io/map_yaml.h"
 #include "io/session.h"
 #include "merge/merger.h"
+#include "rosbridge/ros_messages.h"
+#include "rosbridge/rosbridge_frame.h"
 #include "sim/scenario.h"
 #include "slam/log_odds_mapper.h"
 #include "slam/shared_tile_map.h"
@@ -77,6 +84,16 @@ std::string errorOf(F&& f) {
         return e.what();
     }
     return {};
+}
+
+// Bytes the heap holds now (the sanitizer's allocator under ASan, glibc's otherwise).
+std::size_t heapInUse() {
+#if defined(__SANITIZE_ADDRESS__)
+    return __sanitizer_get_current_allocated_bytes();
+#else
+    const struct mallinfo2 m = mallinfo2();
+    return m.uordblks + m.hblkhd;
+#endif
 }
 
 #define VERIFY_CONTAINS(text, needle)                             \
@@ -374,6 +391,73 @@ private slots:
         std::ofstream(torn) << "1a2b3c4d {\"augmap_edi";
         EditJournal j(torn, 0.05);
         QCOMPARE(j.nextSeq(), std::uint64_t(1));
+    }
+
+    // 12 (fuzzing the rosbridge decoders). A fragment claiming total = 1e6 reserved a table of
+    // 1e6 parts (40 MB) before any part beyond the first arrived: 16 such frames of 60 bytes
+    // each held 640 MB of one client's memory. Parts are now kept as they come.
+    void fragmentTotalsReserveNothing() {
+        ros::FragmentAssembler a(64u << 20, 16);
+        const std::size_t before = heapInUse();
+        for (int i = 0; i < 16; ++i)
+            QVERIFY(!a.add({{"op", "fragment"}, {"id", "s" + std::to_string(i)}, {"data", "x"},
+                            {"num", 0}, {"total", 1'000'000}}));
+        const std::size_t held = heapInUse() - before;
+        QVERIFY2(held < (1u << 20), (std::to_string(held) + " bytes held").c_str());
+        VERIFY_CONTAINS(errorOf<ros::FrameError>([&] {
+                            a.add({{"op", "fragment"}, {"id", "s16"}, {"data", "x"}, {"num", 0},
+                                   {"total", 2}});
+                        }),
+                        "too many unfinished fragment sets");
+        // Parts received out of order, and a repeated one, still give the text in order.
+        ros::FragmentAssembler b(1000);
+        QVERIFY(!b.add({{"id", "t"}, {"data", "cd"}, {"num", 1}, {"total", 3}}));
+        QVERIFY(!b.add({{"id", "t"}, {"data", "cd"}, {"num", 1}, {"total", 3}}));
+        QVERIFY(!b.add({{"id", "t"}, {"data", "ef"}, {"num", 2}, {"total", 3}}));
+        QCOMPARE(b.add({{"id", "t"}, {"data", "ab"}, {"num", 0}, {"total", 3}}).value_or(""),
+                 std::string("abcdef"));
+        QCOMPARE(b.pending(), std::size_t(0));
+        // Every part counts its overhead: 20 empty parts of a set go past 1000 bytes.
+        ros::FragmentAssembler c(1000);
+        std::string error;
+        for (int i = 0; i < 20 && error.empty(); ++i)
+            error = errorOf<ros::FrameError>(
+                [&] { c.add({{"id", "e"}, {"data", ""}, {"num", i}, {"total", 100}}); });
+        VERIFY_CONTAINS(error, "larger than the limit of 1000 bytes");
+        QCOMPARE(c.pending(), std::size_t(0));
+    }
+
+    // 13 (fuzzing the rosbridge decoders). An OccupancyGrid published by a UI with a resolution
+    // of 1e-9 m, a side of 2^25 cells (and height 0: no data needed) or an origin of 1e300 got
+    // through readOccupancyGrid to the OccupancyGrid constructor, whose invalid_argument no link
+    // catches: the server's thread ended the app. It is now a MessageError naming the field.
+    void rosbridgeGridGeometryIsAMessageError() {
+        const auto grid = [](double resolution, int width, int height, double ox) {
+            nlohmann::json msg = {
+                {"header", {{"stamp", {{"secs", 1}, {"nsecs", 0}}}, {"frame_id", "map"}}},
+                {"info",
+                 {{"resolution", resolution},
+                  {"width", width},
+                  {"height", height},
+                  {"origin", {{"position", {{"x", ox}, {"y", 0.0}}}}}}},
+                {"data", std::vector<int>(static_cast<std::size_t>(width) * height, 0)}};
+            return errorOf<ros::MessageError>([&] { ros::readOccupancyGrid(msg); });
+        };
+        VERIFY_CONTAINS(grid(1e-9, 1, 1, 0.0), "info resolution 1e-09 is outside");
+        VERIFY_CONTAINS(grid(0.05, 1 << 25, 0, 0.0), "info size 33554432 x 0 is outside");
+        VERIFY_CONTAINS(grid(0.05, 2, 2, 1e300), "is more than");
+        QCOMPARE(grid(0.05, 2, 2, 1.0), std::string());  // a sane grid still reads
+    }
+
+    // 14 (fuzz_rosbridge_json, first 30 s). A text frame holding a number beyond double, such
+    // as {"op":"publish","msg":{"x":1e400}}, threw nlohmann's out_of_range.406 out of
+    // parseJsonFrame, which the server and the client catch only as FrameError: a 30-byte frame
+    // from any websocket client ended the app. It is now a FrameError like any malformed JSON.
+    void rosbridgeNumberOverflowIsAFrameError() {
+        for (const char* text : {R"({"op":"publish","topic":"/Edited_map","msg":{"x":1e400}})",
+                                 R"({"op":"publish","msg":{"data":[0,1e400]}})", R"({"id":-1e999})"})
+            VERIFY_CONTAINS(errorOf<ros::FrameError>([&] { ros::parseJsonFrame(text); }),
+                            "number overflow");
     }
 };
 
