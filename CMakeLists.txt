@@ -19,6 +19,9 @@ target_compile_options(augmap_warnings INTERFACE
     $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion
     -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual>)
 
+# -DAUGMAP_SANITIZE=..., and AUGMAP_BUILD_FUZZERS's instrumentation: before any target.
+include(tests/sanitizers/sanitizers.cmake)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -90,7 +90,10 @@ CarmenLogSource::CarmenLogSource(const std::string& path, CarmenOptions opts)
     m_file_size = static_cast<std::size_t>(std::filesystem::file_size(path, ec));
     gzFile f = gzopen(path.c_str(), "rb");
     if (!f) throw std::runtime_error("cannot open CARMEN log '" + path + "'");
-    gzbuffer(f, 1 << 17);
+    // 128 KiB of input buffer (zlib adds twice that for output) for a real log; a small file
+    // needs no more than its size (each open allocates both: a short log, as in the tests and
+    // the fuzzer, spent more time in those allocations than in reading).
+    gzbuffer(f, static_cast<unsigned>(std::clamp<std::size_t>(m_file_size, 8192, 1 << 17)));
     m_file = f;
 }
 

@@ -11,10 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         cut == std::string_view::npos ? std::string_view() : all.substr(cut + 10);
     augmap::fuzz::writeInput("img.pgm", image);
     const auto path = augmap::fuzz::writeInput("map.yaml", yaml);
-    try {
-        (void)augmap::loadMap(path);
-    } catch (const augmap::InputError&) {
-    }
+    // lintMap runs the whole of loadMap's reading (loadInto) and lists what loadMap would throw;
+    // calling both read every input twice for no code of its own.
     (void)augmap::lintMap(path);
     return 0;
 }

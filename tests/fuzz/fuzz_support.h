@@ -14,11 +14,17 @@
 
 namespace augmap::fuzz {
 
-// A folder of this process's own under the temp folder, created once.
+// A folder of this process's own, created once: in /dev/shm when there is one (tmpfs: the
+// readers' open, read and fsync cost no disk I/O, which made up much of an input's time), else
+// under the temp folder. The readers see ordinary regular files either way.
 inline const std::filesystem::path& scratch() {
     static const std::filesystem::path dir = [] {
-        auto d =
-            std::filesystem::temp_directory_path() / ("augmap-fuzz-" + std::to_string(::getpid()));
+        std::error_code ec;
+        const std::filesystem::path shm = "/dev/shm";
+        const auto base = std::filesystem::is_directory(shm, ec) && ::access("/dev/shm", W_OK) == 0
+                              ? shm
+                              : std::filesystem::temp_directory_path();
+        auto d = base / ("augmap-fuzz-" + std::to_string(::getpid()));
         std::filesystem::create_directories(d);
         return d;
     }();
