@@ -15,6 +15,8 @@ PACKAGES=(
   qml6-module-qt-labs-folderlistmodel
   qml6-module-qtcharts libqt6svg6
   dpkg-dev file valgrind
+  # clang: the sanitizer and libFuzzer builds of CI (scripts/run-sanitizers.sh, tests/fuzz)
+  clang libclang-rt-14-dev
   librsvg2-bin appstream desktop-file-utils
   # ROS 1 (Debian's Noetic-level 1.15): the native link (ros1/, augmap-cli ros) and its tests
   ros-core libroscpp-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev

@@ -30,6 +30,22 @@ function(augmap_add_test name)
         ENVIRONMENT "${AUGMAP_TEST_ENV};AUGMAP_STATE_DIR=${AUGMAP_TEST_STATE_ROOT}/${name}")
 endfunction()
 
+# Sanitized builds (tests/sanitizers/sanitizers.cmake) run several times slower: every TIMEOUT of
+# the tests of the calling directory is multiplied by AUGMAP_TEST_TIMEOUT_FACTOR (1 otherwise).
+# Each tests/ folder calls it at its end.
+function(augmap_scale_timeouts)
+    if(AUGMAP_TEST_TIMEOUT_FACTOR GREATER 1)
+        get_property(tests DIRECTORY PROPERTY TESTS)
+        foreach(t IN LISTS tests)
+            get_test_property(${t} TIMEOUT s)
+            if(s)
+                math(EXPR s "${s} * ${AUGMAP_TEST_TIMEOUT_FACTOR}")
+                set_tests_properties(${t} PROPERTIES TIMEOUT ${s})
+            endif()
+        endforeach()
+    endif()
+endfunction()
+
 add_subdirectory(engine)
 add_subdirectory(cli)
 if(AUGMAP_BUILD_APP)

@@ -6,3 +6,4 @@ augmap_add_test(tst_session_controller LABEL app SOURCES tst_session_controller.
 # The real Main.qml fed with synthetic snapshots (QApplication: the plots are Qt Charts).
 augmap_add_test(tst_main_window LABEL app SOURCES tst_main_window.cpp
     LIBS augmap_core augmap_coreplugin augmap_ui augmap_uiplugin Qt6::Widgets Qt6::QuickControls2 TIMEOUT 120)
+augmap_scale_timeouts()

@@ -25,3 +25,4 @@ set_tests_properties(tst_edit_run_bad_script PROPERTIES LABELS cli TIMEOUT 60
 add_test(NAME tst_edit_run_growth COMMAND tst_edit_runs editsSurviveGrowth)
 set_tests_properties(tst_edit_run_growth PROPERTIES LABELS cli TIMEOUT 240
     ENVIRONMENT "${AUGMAP_TEST_ENV}")
+augmap_scale_timeouts()

@@ -33,3 +33,4 @@ augmap_add_test(tst_ros_messages LABEL engine SOURCES tst_ros_messages.cpp LIBS 
 augmap_add_test(tst_graph_mapper LABEL engine SOURCES tst_graph_mapper.cpp LIBS augmap_engine)
 # Hostile input (issue 14): the defects of the reliability pass, one test function each.
 augmap_add_test(tst_hostile_input LABEL engine SOURCES tst_hostile_input.cpp LIBS augmap_engine ZLIB::ZLIB)
+augmap_scale_timeouts()

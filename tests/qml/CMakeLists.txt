@@ -21,3 +21,4 @@ foreach(qml_test IN LISTS AUGMAP_QML_TESTS)
     set_tests_properties(qml_${name} PROPERTIES LABELS qml TIMEOUT 180
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_QUICK_CONTROLS_STYLE=Basic;AUGMAP_STATE_DIR=${AUGMAP_TEST_STATE_ROOT}/qml_${name}")
 endforeach()
+augmap_scale_timeouts()

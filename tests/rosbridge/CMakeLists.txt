@@ -22,3 +22,4 @@ foreach(case ${rosbridge_client_cases})
     set_tests_properties(tst_rosbridge_client_${case} PROPERTIES LABELS rosbridge TIMEOUT 180
         ENVIRONMENT "AUGMAP_CLI=$<TARGET_FILE:augmap-cli>")
 endforeach()
+augmap_scale_timeouts()

@@ -27,3 +27,10 @@ if(AUGMAP_SANITIZE)
         add_compile_options(-fno-sanitize-recover=undefined)
     endif()
 endif()
+# Tests under a sanitizer run 2-10x slower (TSan most): their timeouts scale
+# (tests/CMakeLists.txt, augmap_scale_timeouts).
+if(AUGMAP_SANITIZE)
+    set(AUGMAP_TEST_TIMEOUT_FACTOR 5)
+else()
+    set(AUGMAP_TEST_TIMEOUT_FACTOR 1)
+endif()
