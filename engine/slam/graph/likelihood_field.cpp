@@ -39,8 +39,11 @@ LikelihoodField::LikelihoodField(double resolution, double sigma, std::span<cons
         const int xlo = std::max(0, cx - r), xhi = std::min(m_w - 1, cx + r);
         for (int y = ylo; y <= yhi; ++y) {
             float* row = &m_v[static_cast<std::size_t>(y) * m_w];
-            const float* krow = &kernel[static_cast<std::size_t>(y - cy + r) * k + (r - cx)];
-            for (int x = xlo; x <= xhi; ++x) row[x] = std::max(row[x], krow[x]);
+            // The kernel row of y; column x - cx + r is within 0..k-1 for every x of the span
+            // (an offset row pointer, krow[x] with krow = row start - (cx - r), points outside
+            // the kernel: undefined behaviour UBSan reports).
+            const float* krow = kernel.data() + static_cast<std::size_t>(y - cy + r) * k;
+            for (int x = xlo; x <= xhi; ++x) row[x] = std::max(row[x], krow[x - cx + r]);
         }
     }
 }
