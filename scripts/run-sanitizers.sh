@@ -72,11 +72,15 @@ for t in json.load(sys.stdin)["tests"]:
 print(" ".join(sorted(out)))' "$dir"
 }
 
+# Qt Test's own watchdog (5 min per test function) scaled like ctest's timeouts: under ASan on a
+# loaded machine tst_simulator's every-scenario run took 4.6 min and was killed by it.
+qt_function_ms=${QTEST_FUNCTION_TIMEOUT:-1500000}
 elapsed() { echo $(($(date +%s) - $1)); }
 status=0
 asan_env=(ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=0
     "LSAN_OPTIONS=suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
-    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 QT_QPA_PLATFORM=offscreen)
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 QT_QPA_PLATFORM=offscreen
+    "QTEST_FUNCTION_TIMEOUT=$qt_function_ms")
 for stage in "${stages[@]}"; do
     t0=$(date +%s)
     case $stage in
@@ -106,7 +110,7 @@ for stage in "${stages[@]}"; do
         cmake --build build-tsan -j"$jobs" --target $(test_targets build-tsan "${sel[@]}")
         echo "run-sanitizers: tsan build $(elapsed "$t0") s"
         TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tests/sanitizers/tsan.supp" \
-        QT_QPA_PLATFORM=offscreen \
+        QT_QPA_PLATFORM=offscreen QTEST_FUNCTION_TIMEOUT=$qt_function_ms \
             ctest --test-dir build-tsan "${sel[@]}" -j"$jobs" --output-on-failure --timeout 900 ||
             status=1
         ;;

@@ -3,8 +3,8 @@
 // Shared by the rosbridge fuzz targets: what augmap does with one received frame, as the
 // rosbridge server (app/rosbridge/rosbridge_server.cpp) and client (rosbridge_client.cpp) do it,
 // minus the socket: a "fragment" goes to the reassembler and, when complete, is parsed again; a
-// "publish" has its msg read as each message type a topic can carry, and the readings go through
-// the stream assembler (tf buffer, odometry interpolation) into a live source, which is drained.
+// "publish" has its msg read as its topic's message type, and the readings go through the stream
+// assembler (tf buffer, odometry interpolation) into a live source, which is drained.
 
 #include <memory>
 #include <string>
@@ -22,34 +22,30 @@ struct RosbridgeSession {
     ros::FragmentAssembler fragments{1 << 20, 4};
 };
 
+// A "publish" read as its topic's message, as the client (scan, tf, odom, imu) and the server
+// (/Edited_map) pick the reader by topic; a frame on another topic is not read.
 inline void readMessages(RosbridgeSession& s, const ros::Frame& f) {
     const auto op = f.doc.find("op");
     if (op == f.doc.end() || !op->is_string() || *op != "publish") return;
     const auto msg = f.doc.find("msg");
-    if (msg == f.doc.end()) return;
+    const auto topic_it = f.doc.find("topic");
+    if (msg == f.doc.end() || topic_it == f.doc.end() || !topic_it->is_string()) return;
+    const std::string& topic = topic_it->get_ref<const std::string&>();
     (void)ros::styleOf(*msg);
     try {
-        (void)ros::readOccupancyGrid(*msg, f.data ? &*f.data : nullptr);
-    } catch (const ros::MessageError&) {
-    }
-    try {
-        std::string frame;
-        LaserScan scan = ros::readLaserScan(*msg, &frame);
-        s.assembler.onScan(std::move(scan), frame);
-    } catch (const ros::MessageError&) {
-    }
-    try {
-        s.assembler.onOdometry(ros::readOdometry(*msg), "", "");
-    } catch (const ros::MessageError&) {
-    }
-    try {
-        const auto topic = f.doc.find("topic");
-        const bool is_static = topic != f.doc.end() && *topic == "/tf_static";
-        s.assembler.onTf(ros::readTfMessage(*msg), is_static);
-    } catch (const ros::MessageError&) {
-    }
-    try {
-        s.assembler.onImu(ros::readImu(*msg));
+        if (topic == "/Edited_map") {
+            (void)ros::readOccupancyGrid(*msg, f.data ? &*f.data : nullptr);
+        } else if (topic == "/scan") {
+            std::string frame;
+            LaserScan scan = ros::readLaserScan(*msg, &frame);
+            s.assembler.onScan(std::move(scan), frame);
+        } else if (topic == "/odom") {
+            s.assembler.onOdometry(ros::readOdometry(*msg), "", "");
+        } else if (topic == "/tf" || topic == "/tf_static") {
+            s.assembler.onTf(ros::readTfMessage(*msg), topic == "/tf_static");
+        } else if (topic == "/imu") {
+            s.assembler.onImu(ros::readImu(*msg));
+        }
     } catch (const ros::MessageError&) {
     }
     while (s.live->next()) {
