@@ -7,7 +7,16 @@
 #include <unistd.h>
 #include <zlib.h>
 #include <QtTest>
+// ASan replaces malloc, so glibc's mallinfo2 would see nothing: ask the sanitizer's allocator.
+// gcc says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer).
 #if defined(__SANITIZE_ADDRESS__)
+#define AUGMAP_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define AUGMAP_ASAN 1
+#endif
+#endif
+#if defined(AUGMAP_ASAN)
 #include <sanitizer/allocator_interface.h>
 #else
 #include <malloc.h>
@@ -88,7 +97,7 @@ std::string errorOf(F&& f) {
 
 // Bytes the heap holds now (the sanitizer's allocator under ASan, glibc's otherwise).
 std::size_t heapInUse() {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(AUGMAP_ASAN)
     return __sanitizer_get_current_allocated_bytes();
 #else
     const struct mallinfo2 m = mallinfo2();
