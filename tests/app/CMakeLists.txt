@@ -8,3 +8,4 @@ augmap_add_test(tst_main_window LABEL app SOURCES tst_main_window.cpp
     LIBS augmap_core augmap_coreplugin augmap_ui augmap_uiplugin Qt6::Widgets Qt6::QuickControls2 TIMEOUT 120)
 # The operator's loop closures through the worker (graph mapper) and the mapper kind's persistence.
 augmap_add_test(tst_closures LABEL app SOURCES tst_closures.cpp LIBS augmap_core TIMEOUT 400)
+augmap_scale_timeouts()

@@ -33,3 +33,4 @@ target_compile_definitions(tst_rosbridge_app PRIVATE
     AUGMAP_CLI="$<TARGET_FILE:augmap-cli>"
     AUGMAP_ROSBRIDGE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(tst_rosbridge_app augmap-cli)
+augmap_scale_timeouts()
