@@ -8,10 +8,13 @@
 #include <set>
 #include <sstream>
 
+#include "core/json_fields.h"
+
 namespace augmap {
 
-EditScriptError::EditScriptError(std::string file, std::string field, const std::string& message)
-    : InputError(file.empty() ? std::string("edit script") : std::move(file), message, 0,
+EditScriptError::EditScriptError(std::string file, std::string field, const std::string& message,
+                                 int line)
+    : InputError(file.empty() ? std::string("edit script") : std::move(file), message, line,
                  std::move(field)) {}
 
 namespace {
@@ -23,81 +26,56 @@ constexpr double kMaxScriptCoordinate = 1e6;     // metres from the frame's orig
 constexpr double kMaxScriptSize = 1e4;           // radius or width, metres
 constexpr std::size_t kMaxPolygonPoints = 1000;  // every cell is tested against every edge
 
-// Typed reads of one action's fields, with errors that name the file and the field.
+namespace jf = json_fields;
+
+// The fields of one object of the script (the document, an action), read with the typed JSON
+// reader; remembers which keys were read so that any other key is refused.
 class Reader {
 public:
-    Reader(const std::string& file, const json& obj, std::string path)
-        : m_file(file), m_obj(obj), m_path(std::move(path)) {}
+    Reader(const json& obj, jf::Where where)
+        : m_obj(jf::object(obj, where)), m_where(std::move(where)) {}
 
     [[noreturn]] void fail(const std::string& key, const std::string& message) const {
-        throw EditScriptError(m_file, key.empty() ? m_path : m_path + "/" + key, message);
+        jf::fail(key.empty() ? m_where : m_where / key, message);
     }
     bool has(const std::string& key) const { return m_obj.contains(key); }
+    jf::Where at(const std::string& key) const { return m_where / key; }
     const json& get(const std::string& key) const {
         m_used.insert(key);
-        const auto it = m_obj.find(key);
-        if (it == m_obj.end()) fail(key, "is missing");
-        return *it;
+        return jf::member(m_obj, m_where, key);
     }
-    double number(const std::string& key) const {
-        const json& v = get(key);
-        if (!v.is_number() || !std::isfinite(v.get<double>())) fail(key, "expected a number");
-        return v.get<double>();
-    }
-    double number(const std::string& key, double fallback) const {
-        return has(key) ? number(key) : fallback;
-    }
-    double positive(const std::string& key) const {
-        const double v = number(key);
-        if (!(v > 0.0)) fail(key, "must be greater than 0");
-        return v;
-    }
-    std::string string(const std::string& key) const {
-        const json& v = get(key);
-        if (!v.is_string()) fail(key, "expected a string");
-        return v.get<std::string>();
+    double number(const std::string& key) const { return jf::number(get(key), at(key)); }
+    double positive(const std::string& key) const { return jf::positive(get(key), at(key)); }
+    const std::string& string(const std::string& key) const {
+        return jf::string(get(key), at(key));
     }
     bool boolean(const std::string& key, bool fallback) const {
-        if (!has(key)) return fallback;
-        const json& v = get(key);
-        if (!v.is_boolean()) fail(key, "expected true or false");
-        return v.get<bool>();
+        return has(key) ? jf::boolean(get(key), at(key)) : fallback;
     }
-    static bool readPoint(const json& v, WorldPoint& out) {
-        if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) return false;
-        out = {v[0].get<double>(), v[1].get<double>()};
-        return std::isfinite(out.x) && std::isfinite(out.y) &&
-               std::abs(out.x) <= kMaxScriptCoordinate && std::abs(out.y) <= kMaxScriptCoordinate;
+    // [x, y] in metres, each within +-kMaxScriptCoordinate.
+    static WorldPoint pointAt(const json& v, const jf::Where& where) {
+        if (!v.is_array() || v.size() != 2) jf::fail(where, "expected [x, y] in metres");
+        return {jf::number(v[0], where[0], -kMaxScriptCoordinate, kMaxScriptCoordinate),
+                jf::number(v[1], where[1], -kMaxScriptCoordinate, kMaxScriptCoordinate)};
     }
-    WorldPoint point(const std::string& key) const {
-        WorldPoint p;
-        if (!readPoint(get(key), p))
-            fail(key,
-                 "expected [x, y] in metres, each within +-" + limitText(kMaxScriptCoordinate));
-        return p;
-    }
+    WorldPoint point(const std::string& key) const { return pointAt(get(key), at(key)); }
     // A size (radius, width) in metres: 0..kMaxScriptSize.
     double size(const std::string& key) const {
-        const double v = number(key);
-        if (v < 0.0) fail(key, "must be >= 0");
-        if (v > kMaxScriptSize) fail(key, "must be at most " + limitText(kMaxScriptSize) + " m");
-        return v;
+        return jf::number(get(key), at(key), 0.0, kMaxScriptSize);
     }
-    static std::string limitText(double v) { return std::to_string(static_cast<long long>(v)); }
     std::vector<WorldPoint> polygon(const std::string& key) const {
-        const json& v = get(key);
-        if (!v.is_array() || v.size() < 3) fail(key, "expected at least 3 points [[x, y], ...]");
+        const json& v = jf::array(get(key), at(key));
+        if (v.size() < 3) fail(key, "expected at least 3 points [[x, y], ...]");
         if (v.size() > kMaxPolygonPoints)
             fail(key, "has " + std::to_string(v.size()) + " points, more than " +
                           std::to_string(kMaxPolygonPoints));
         std::vector<WorldPoint> out(v.size());
-        for (std::size_t i = 0; i < v.size(); ++i)
-            if (!readPoint(v[i], out[i])) fail(key + "/" + std::to_string(i), "expected [x, y]");
+        for (std::size_t i = 0; i < v.size(); ++i) out[i] = pointAt(v[i], at(key)[i]);
         return out;
     }
     int value(const std::string& key, bool allow_none) const {
         if (!has(key)) return kEditOccupied;
-        const std::string s = string(key);
+        const std::string& s = string(key);
         if (s == "occupied") return kEditOccupied;
         if (s == "free") return kEditFree;
         if (s == "none" && allow_none) return kEditNone;
@@ -107,13 +85,12 @@ public:
     // Throws for a key that no read asked for.
     void rejectUnknown() const {
         for (auto it = m_obj.begin(); it != m_obj.end(); ++it)
-            if (!m_used.count(it.key())) fail(it.key(), "unknown key");
+            if (!m_used.count(it.key())) fail(it.key(), "unknown field");
     }
 
 private:
-    const std::string& m_file;
     const json& m_obj;
-    std::string m_path;
+    jf::Where m_where;
     mutable std::set<std::string> m_used;
 };
 
@@ -141,21 +118,21 @@ void readRegion(const Reader& r, EditAction& a) {
         a.at = r.point("at");
         a.radius = r.positive("radius");
         if (a.radius > kMaxScriptSize)
-            r.fail("radius", "must be at most " + Reader::limitText(kMaxScriptSize) + " m");
+            r.fail("radius", "must be a number in (0, " + std::to_string(int(kMaxScriptSize)) +
+                                 "], not " + r.get("radius").dump());
     } else {
         a.region = EditAction::Region::Rect;
         a.points = {r.point("min"), r.point("max")};
     }
 }
 
-EditAction parseAction(const json& v, const std::string& file, std::size_t index) {
-    const std::string path = "/actions/" + std::to_string(index);
-    if (!v.is_object()) throw EditScriptError(file, path, "expected an object");
-    const Reader r(file, v, path);
+EditAction parseAction(const json& v, const jf::Where& where, std::size_t index) {
+    const Reader r(v, where);
     EditAction a;
     a.index = index;
     a.t = r.number("t");
-    if (a.t < 0.0) r.fail("t", "must be >= 0 (seconds since the first scan)");
+    if (a.t < 0.0)
+        r.fail("t", "must be >= 0 (seconds since the first scan), not " + r.get("t").dump());
     a.tool = toolNamed(r, r.string("tool"));
     switch (a.tool) {
         case EditTool::Line:
@@ -187,16 +164,11 @@ EditAction parseAction(const json& v, const std::string& file, std::size_t index
             break;
         case EditTool::Pose: {
             const json& p = r.get("pose");
-            if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
-                !p[2].is_number())
-                r.fail("pose", "expected [x, y, theta_deg]");
-            a.pose = {p[0].get<double>(), p[1].get<double>(),
-                      normalizeAngle(p[2].get<double>() * std::numbers::pi / 180.0)};
-            if (!std::isfinite(a.pose.x) || !std::isfinite(a.pose.y) ||
-                !std::isfinite(a.pose.theta) || std::abs(a.pose.x) > kMaxScriptCoordinate ||
-                std::abs(a.pose.y) > kMaxScriptCoordinate)
-                r.fail("pose", "expected finite numbers, x and y within +-" +
-                                   Reader::limitText(kMaxScriptCoordinate) + " m");
+            const jf::Where w = r.at("pose");
+            if (!p.is_array() || p.size() != 3) r.fail("pose", "expected [x, y, theta_deg]");
+            a.pose = {jf::number(p[0], w[0], -kMaxScriptCoordinate, kMaxScriptCoordinate),
+                      jf::number(p[1], w[1], -kMaxScriptCoordinate, kMaxScriptCoordinate),
+                      normalizeAngle(jf::number(p[2], w[2]) * std::numbers::pi / 180.0)};
             break;
         }
     }
@@ -207,23 +179,23 @@ EditAction parseAction(const json& v, const std::string& file, std::size_t index
 }  // namespace
 
 EditScript parseEditScript(const json& doc, const std::string& file) {
-    if (!doc.is_object()) throw EditScriptError(file, "", "expected a JSON object");
+    const jf::Source source{file.empty() ? std::string("edit script") : file,
+                            &jf::raiseAs<EditScriptError>};
+    const jf::Where root{source, ""};
     EditScript s;
     s.file = file;
-    const Reader r(file, doc, "");
+    const Reader r(doc, root);
     if (r.has("frame")) {
-        const std::string f = r.string("frame");
+        const std::string& f = r.string("frame");
         if (f != "world" && f != "map")
-            throw EditScriptError(file, "/frame",
-                                  "expected \"world\" or \"map\", got \"" + f + "\"");
+            r.fail("frame", "expected \"world\" or \"map\", got \"" + f + "\"");
         s.map_frame = f == "map";
     }
     if (r.has("description")) r.string("description");
-    const json& actions = r.get("actions");
-    if (!actions.is_array()) throw EditScriptError(file, "/actions", "expected an array");
+    const json& actions = jf::array(r.get("actions"), r.at("actions"));
     r.rejectUnknown();
     for (std::size_t i = 0; i < actions.size(); ++i)
-        s.actions.push_back(parseAction(actions[i], file, i));
+        s.actions.push_back(parseAction(actions[i], r.at("actions")[i], i));
     std::stable_sort(s.actions.begin(), s.actions.end(),
                      [](const EditAction& a, const EditAction& b) { return a.t < b.t; });
     return s;
@@ -234,13 +206,8 @@ EditScript loadEditScript(const std::string& path) {
     if (!in) throw EditScriptError(path, "", "cannot open the file");
     std::ostringstream text;
     text << in.rdbuf();
-    json doc;
-    try {
-        doc = json::parse(text.str());
-    } catch (const json::exception& e) {  // syntax errors and numbers out of range (1e400)
-        throw EditScriptError(path, "", std::string("not valid JSON: ") + e.what());
-    }
-    return parseEditScript(doc, path);
+    // Syntax errors (with their line) and numbers out of range (1e400) name the file.
+    return parseEditScript(jf::parse(text.str(), {path, &jf::raiseAs<EditScriptError>}), path);
 }
 
 }  // namespace augmap

@@ -15,8 +15,9 @@ namespace augmap {
 // A malformed or missing edit script: names the file, the action and the field at fault.
 class EditScriptError : public InputError {
 public:
-    // `field` is a JSON pointer such as "/actions/2/to" (empty for the whole file).
-    EditScriptError(std::string file, std::string field, const std::string& message);
+    // `field` is a JSON pointer such as "/actions/2/to" (empty for the whole file); line is
+    // 1-based (0: none).
+    EditScriptError(std::string file, std::string field, const std::string& message, int line = 0);
 };
 
 // Edit scripts: operator actions for headless runs (JSON; metres, seconds, degrees):

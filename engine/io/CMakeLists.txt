@@ -3,7 +3,7 @@
 target_sources(augmap_engine_io PRIVATE
     io_error.h io_error.cpp
     atomic_file.h atomic_file.cpp
-    json_fields.h json_fields.cpp
+    grid_fields.h grid_fields.cpp
     grid_json.h grid_json.cpp
     map_yaml.h map_yaml.cpp
     map_picture.h map_picture.cpp
@@ -11,5 +11,6 @@ target_sources(augmap_engine_io PRIVATE
     edit_journal.h edit_journal.cpp)
 target_link_libraries(augmap_engine_io PRIVATE ${OpenCV_LIBS} yaml-cpp ZLIB::ZLIB)
 target_include_directories(augmap_engine_io SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-# Internal: typed JSON field reading for the readers here (included as "json_fields.h").
-augmap_engine_internal(io json_fields.h)
+# Internal: the grid fields of the JSON readers here and their IoErrors (included as
+# "grid_fields.h"; the typed JSON reader itself is core/json_fields.h).
+augmap_engine_internal(io grid_fields.h)

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grid_fields.h"  // internal to engine/io
 #include "io/atomic_file.h"
-#include "json_fields.h"  // internal to engine/io
 
 namespace augmap {
 
@@ -25,7 +25,8 @@ public:
     json root;
     std::vector<std::int8_t> data;
     bool has_data = false;
-    std::string error;  // set when a handler refuses the document
+    std::string error;        // set when a handler refuses the document
+    std::string error_field;  // the JSON pointer of the value refused ("/data/3")
     bool syntax_error = false;
     std::size_t error_position = 0;
     std::string syntax_message;
@@ -118,23 +119,24 @@ private:
         return true;
     }
     bool refuseData(const char* kind) {
-        error =
-            "data[" + std::to_string(data.size()) + "] must be an integer -128..127, not " + kind;
+        error_field = "/data/" + std::to_string(data.size());
+        error = "must be an integer -128..127, not " + std::string(kind);
         return false;
     }
     bool pushData(long double v, const std::string& text) {
         if (data.size() >= kMaxIoCells) {
-            error = "data has more than " + std::to_string(kMaxIoCells) + " values";
+            error_field = "/data";
+            error = "has more than " + std::to_string(kMaxIoCells) + " values";
             return false;
         }
         if (v != std::floor(v)) {
-            error = "data[" + std::to_string(data.size()) + "] = " + text +
-                    " is not an integer (int8 expected)";
+            error_field = "/data/" + std::to_string(data.size());
+            error = text + " is not an integer (int8 expected)";
             return false;
         }
         if (v < -128 || v > 127) {
-            error = "data[" + std::to_string(data.size()) + "] = " + text +
-                    " is outside the int8 range -128..127";
+            error_field = "/data/" + std::to_string(data.size());
+            error = text + " is outside the int8 range -128..127";
             return false;
         }
         data.push_back(static_cast<std::int8_t>(v));
@@ -170,7 +172,8 @@ double readYaw(const json& orientation, const jf::Where& where) {
 }
 
 GridMessage buildMessage(GridSax& sax, const fs::path& source) {
-    const jf::Where doc{source, ""};
+    const jf::Source src{source.string(), &IoError::raise};
+    const jf::Where doc{src, ""};
     const json& root = sax.root;
     jf::object(root, doc);
     GridMessage msg;
@@ -321,8 +324,10 @@ GridMessage gridMessageFromJson(std::string_view text, const fs::path& source) {
         }
     }
     if (!json::sax_parse(text.begin(), text.end(), &sax)) {
-        if (sax.syntax_error) jf::failParse(text, source, sax.error_position, sax.syntax_message);
-        throw IoError(source, sax.error.empty() ? "invalid JSON" : sax.error);
+        if (sax.syntax_error)
+            jf::failParse(text, {source.string(), &IoError::raise}, sax.error_position,
+                          sax.syntax_message);
+        throw IoError(source, sax.error.empty() ? "invalid JSON" : sax.error, 0, sax.error_field);
     }
     return buildMessage(sax, source);
 }

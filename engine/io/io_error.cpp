@@ -9,6 +9,11 @@ IoError::IoError(std::filesystem::path file, std::string detail, int line, std::
     : InputError(file.string(), std::move(detail), line, std::move(field)),
       m_file(std::move(file)) {}
 
+void IoError::raise(const std::string& file, const std::string& field, const std::string& detail,
+                    int line) {
+    throw IoError(file, detail, line, field);
+}
+
 IoError IoError::fromErrno(std::filesystem::path file, const std::string& detail, int err) {
     return IoError(std::move(file), detail + ": " + std::strerror(err));
 }

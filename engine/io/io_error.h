@@ -19,11 +19,16 @@ inline constexpr std::uint64_t kMaxIoCells = kMaxMapCells;
 class IoError : public InputError {
 public:
     // line is 1-based; 0 means "no line" (the error concerns the whole file); field names the
-    // value inside the file (e.g. "info.width"), empty when none.
+    // value inside the file as a JSON pointer (e.g. "/info/width"), empty when none.
     IoError(std::filesystem::path file, std::string detail, int line = 0, std::string field = {});
 
     // An error from a failed system call: detail followed by ": " and strerror(err).
     static IoError fromErrno(std::filesystem::path file, const std::string& detail, int err);
+
+    // Throws IoError(file, detail, line, field): how the typed JSON reader (core/json_fields.h)
+    // reports a bad field of a file io/ reads, as json_fields::Source{file, &IoError::raise}.
+    [[noreturn]] static void raise(const std::string& file, const std::string& field,
+                                   const std::string& detail, int line);
 
     const std::filesystem::path& file() const { return m_file; }
 

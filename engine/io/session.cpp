@@ -9,8 +9,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "grid_fields.h"  // internal to engine/io
 #include "io/atomic_file.h"
-#include "json_fields.h"  // internal to engine/io
 #include "merge/merge_rule.h"
 
 namespace augmap {
@@ -186,8 +186,9 @@ std::string sessionToJson(const Session& s) {
 }
 
 Session sessionFromJson(std::string_view text, const fs::path& source) {
-    const json doc = jf::parse(text, source);
-    const jf::Where root{source, ""};
+    const jf::Source src{source.string(), &IoError::raise};
+    const json doc = jf::parse(text, src);
+    const jf::Where root{src, ""};
     jf::object(doc, root);
     const auto format = doc.find("format");
     if (format == doc.end() || !format->is_string() || *format != kFormatTag)
@@ -205,7 +206,7 @@ Session sessionFromJson(std::string_view text, const fs::path& source) {
     const json& edits = jf::member(doc, root, "edits");
     const double res = jf::positive(jf::member(edits, ew, "resolution"), ew / "resolution");
     if (!s.robot_map.empty() && std::abs(res - s.robot_map.info().resolution) > 1e-12)
-        jf::fail(ew / "resolution", "differs from robot_map.resolution");
+        jf::fail(ew / "resolution", "differs from /robot_map/resolution");
     s.edits = EditLayer(res);
     const jf::Where cw = ew / "cells";
     const json& cells = jf::array(jf::member(edits, ew, "cells"), cw);

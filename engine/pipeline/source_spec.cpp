@@ -3,7 +3,6 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "core/input_error.h"
 #include "pipeline/mapping_pipeline.h"
 #include "pipeline/source_spec.h"
 #include "sim/scenario.h"
@@ -96,49 +95,58 @@ void validateMapperParams(SourceSpec::MapperKind kind,
 }
 
 nlohmann::json sourceSpecToJson(const SourceSpec& spec) {
-    nlohmann::json j = {
-        {"kind", kindName(spec.kind)},
-        {"location", spec.location},
-        {"seed", spec.seed},
-        {"mapper", mapperKindName(spec.mapper)},
-        {"particles", spec.particles},
-        {"threads", spec.threads},
-        {"params", spec.mapper_params}};
+    nlohmann::json j = {{"kind", kindName(spec.kind)}, {"location", spec.location},
+                        {"seed", spec.seed},           {"mapper", mapperKindName(spec.mapper)},
+                        {"particles", spec.particles}, {"threads", spec.threads},
+                        {"params", spec.mapper_params}};
     if (!spec.link_options.empty()) j["link"] = spec.link_options;
     return j;
 }
 
+void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec,
+                        const json_fields::Where& where) {
+    namespace jf = json_fields;
+    const auto field = [&](const char* name) -> const nlohmann::json& {
+        return jf::member(j, where, name);
+    };
+    const std::string& kind = jf::string(field("kind"), where / "kind");
+    if (kind != "scenario" && kind != "carmen_log" && kind != "ros1")
+        jf::fail(where / "kind", "must be scenario, carmen_log or ros1, not \"" + kind + "\"");
+    const std::string& mapper_name = jf::string(field("mapper"), where / "mapper");
+    const std::optional<SourceSpec::MapperKind> mapper = mapperKindFromName(mapper_name);
+    if (!mapper)
+        jf::fail(where / "mapper",
+                 "must be " + mapperKindNames() + ", not \"" + mapper_name + "\"");
+    const auto particles =
+        static_cast<int>(jf::integer(field("particles"), where / "particles", 1, 10000));
+    const std::string& location = jf::string(field("location"), where / "location");
+    const std::uint64_t seed = jf::unsignedInteger(field("seed"), where / "seed");
+    int threads = 0;
+    if (const auto* t = jf::find(j, where, "threads"))
+        threads = static_cast<int>(jf::integer(*t, where / "threads", 0, 1024));
+    std::map<std::string, double> params;
+    if (const auto* p = jf::find(j, where, "params"))
+        for (const auto& [name, value] : jf::object(*p, where / "params").items())
+            params[name] = jf::number(value, where / "params" / name);
+    std::map<std::string, std::string> link;
+    if (const auto* l = jf::find(j, where, "link"))
+        for (const auto& [name, value] : jf::object(*l, where / "link").items())
+            link[name] = jf::string(value, where / "link" / name);
+    spec.kind = kind == "scenario"     ? SourceSpec::Kind::Scenario
+                : kind == "carmen_log" ? SourceSpec::Kind::CarmenLog
+                                       : SourceSpec::Kind::Ros1;
+    spec.location = location;
+    spec.seed = seed;
+    spec.mapper = *mapper;
+    spec.particles = particles;
+    spec.threads = threads;
+    spec.mapper_params = std::move(params);
+    spec.link_options = std::move(link);
+}
+
 void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec) {
-    // An InputError naming the field ("source spec: source.kind: must be ...").
-    const auto fail = [](const std::string& field, const std::string& detail) {
-        throw InputError("source spec", detail, 0, field);
-    };
-    auto field = [&](const char* name) -> const nlohmann::json& {
-        if (!j.is_object() || !j.contains(name)) fail(std::string("source.") + name, "is missing");
-        return j.at(name);
-    };
-    try {
-        const std::string kind = field("kind").get<std::string>();
-        if (kind != "scenario" && kind != "carmen_log" && kind != "ros1")
-            fail("source.kind", "must be scenario, carmen_log or ros1");
-        const std::optional<SourceSpec::MapperKind> mapper =
-            mapperKindFromName(field("mapper").get<std::string>());
-        if (!mapper) fail("source.mapper", "must be " + mapperKindNames());
-        const int particles = field("particles").get<int>();
-        if (particles < 1 || particles > 10000) fail("source.particles", "must be 1..10000");
-        spec.kind = kind == "scenario"     ? SourceSpec::Kind::Scenario
-                    : kind == "carmen_log" ? SourceSpec::Kind::CarmenLog
-                                           : SourceSpec::Kind::Ros1;
-        spec.location = field("location").get<std::string>();
-        spec.seed = field("seed").get<std::uint64_t>();
-        spec.mapper = *mapper;
-        spec.particles = particles;
-        spec.threads = j.value("threads", 0);
-        spec.mapper_params = j.value("params", std::map<std::string, double>{});
-        spec.link_options = j.value("link", std::map<std::string, std::string>{});
-    } catch (const nlohmann::json::exception& e) {  // a field of the wrong type
-        fail("source", e.what());
-    }
+    const json_fields::Source source{"source spec"};
+    sourceSpecFromJson(j, spec, {source, ""});
 }
 
 std::unique_ptr<Mapper> makeMapper(const SourceSpec& spec) {

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_fields.h"
 #include "core/pose2d.h"
 #include "grid/occupancy_grid.h"
 
@@ -63,8 +64,10 @@ std::vector<std::string> defaultScenarioDirs(const std::string& executable_dir);
 
 // The spec's source and mapper settings as JSON (no scenario dirs, resume state or run id).
 nlohmann::json sourceSpecToJson(const SourceSpec& spec);
-// Reads sourceSpecToJson() output into `spec` (other fields kept). Throws InputError
-// (core/input_error.h) naming the bad field.
+// Reads sourceSpecToJson() output into `spec` (other fields kept), with the typed JSON reader:
+// a bad field throws `where`'s error (an InputError) naming it, e.g. "/settings/source/kind".
+// Without `where`: an InputError of "source spec", fields named from its root ("/kind").
+void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec, const json_fields::Where& where);
 void sourceSpecFromJson(const nlohmann::json& j, SourceSpec& spec);
 
 // Builds the pipelines of a live kind (a robot link library registers one at start-up, so the

@@ -9,13 +9,17 @@
 #include <numbers>
 #include <optional>
 #include <set>
+#include <sstream>
+
+#include "core/json_fields.h"
 
 namespace augmap {
 
 using nlohmann::json;
 
-ScenarioError::ScenarioError(std::string file, std::string field, const std::string& message)
-    : InputError(file.empty() ? std::string("scenario") : std::move(file), message, 0,
+ScenarioError::ScenarioError(std::string file, std::string field, const std::string& message,
+                             int line)
+    : InputError(file.empty() ? std::string("scenario") : std::move(file), message, line,
                  std::move(field)) {}
 
 namespace {
@@ -23,46 +27,37 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// A JSON value with its pointer path, for typed access with precise error messages.
+namespace jf = json_fields;
+
+// A JSON value with where it is, read with the typed JSON reader (core/json_fields.h): the
+// scenario's shorthands (optional fields with defaults and ranges, [a, b] pairs, polygons).
 class Node {
 public:
-    Node(const json& j, std::string path, const std::string& file)
-        : m_j(j), m_path(std::move(path)), m_file(file) {}
+    Node(const json& j, jf::Where where) : m_j(j), m_where(std::move(where)) {}
 
     [[noreturn]] void fail(const std::string& message, const std::string& key = {}) const {
-        throw ScenarioError(m_file, key.empty() ? pathOrRoot() : m_path + "/" + key, message);
+        jf::fail(key.empty() ? m_where : m_where / key, message);
     }
-    const std::string& path() const { return m_path; }
     bool has(const char* key) const { return m_j.is_object() && m_j.contains(key); }
 
     // Rejects keys outside `allowed` (catches typos such as "z_max" for "z").
-    void expectObject(std::initializer_list<const char*> allowed) const {
-        if (!m_j.is_object()) fail("expected an object");
-        const std::set<std::string> ok(allowed.begin(), allowed.end());
-        for (auto it = m_j.begin(); it != m_j.end(); ++it)
-            if (!ok.count(it.key())) fail("unknown field", it.key());
+    void expectObject(std::initializer_list<std::string_view> allowed) const {
+        jf::object(m_j, m_where, allowed);
     }
-    Node child(const char* key) const {
-        if (!has(key)) fail("missing required field", key);
-        return {m_j.at(key), m_path + "/" + key, m_file};
-    }
+    Node child(const char* key) const { return {jf::member(m_j, m_where, key), m_where / key}; }
     std::optional<Node> optional(const char* key) const {
         if (!has(key)) return std::nullopt;
         return child(key);
     }
     std::vector<Node> items() const {
-        if (!m_j.is_array()) fail("expected an array");
+        const json& a = jf::array(m_j, m_where);
         std::vector<Node> out;
-        for (std::size_t i = 0; i < m_j.size(); ++i)
-            out.emplace_back(m_j[i], m_path + "/" + std::to_string(i), m_file);
+        for (std::size_t i = 0; i < a.size(); ++i) out.emplace_back(a[i], m_where[i]);
         return out;
     }
 
     double asNumber(double lo = -kInf, double hi = kInf) const {
-        if (!m_j.is_number()) fail("expected a number");
-        const double v = m_j.get<double>();
-        if (!std::isfinite(v) || v < lo || v > hi) fail(rangeText(lo, hi));
-        return v;
+        return jf::number(m_j, m_where, lo, hi);
     }
     double number(const char* key, double fallback, double lo = -kInf, double hi = kInf) const {
         return has(key) ? child(key).asNumber(lo, hi) : fallback;
@@ -77,29 +72,16 @@ public:
     }
     int integer(const char* key, int fallback, int lo, int hi) const {
         if (!has(key)) return fallback;
-        const Node n = child(key);
-        if (!n.m_j.is_number_integer()) n.fail("expected an integer");
-        const auto v = n.m_j.get<long long>();
-        if (v < lo || v > hi) n.fail(rangeText(lo, hi));
-        return static_cast<int>(v);
+        return static_cast<int>(jf::integer(m_j.at(key), m_where / key, lo, hi));
     }
     std::string string(const char* key, const std::string& fallback) const {
-        if (!has(key)) return fallback;
-        const Node n = child(key);
-        if (!n.m_j.is_string()) n.fail("expected a string");
-        return n.m_j.get<std::string>();
+        return has(key) ? jf::string(m_j.at(key), m_where / key) : fallback;
     }
     bool boolean(const char* key, bool fallback) const {
-        if (!has(key)) return fallback;
-        const Node n = child(key);
-        if (!n.m_j.is_boolean()) n.fail("expected true or false");
-        return n.m_j.get<bool>();
+        return has(key) ? jf::boolean(m_j.at(key), m_where / key) : fallback;
     }
     std::uint64_t unsignedInteger(const char* key, std::uint64_t fallback) const {
-        if (!has(key)) return fallback;
-        const Node n = child(key);
-        if (!n.m_j.is_number_unsigned()) n.fail("expected a non-negative integer");
-        return n.m_j.get<std::uint64_t>();
+        return has(key) ? jf::unsignedInteger(m_j.at(key), m_where / key) : fallback;
     }
     // [a, b] with a <= b (lo..hi bound each).
     Eigen::Vector2d pair(double lo = -kInf, double hi = kInf) const {
@@ -116,23 +98,8 @@ public:
     }
 
 private:
-    std::string pathOrRoot() const { return m_path.empty() ? "/" : m_path; }
-    static std::string rangeText(double lo, double hi) {
-        auto num = [](double v) {
-            std::string s = std::to_string(v);
-            s.erase(s.find_last_not_of('0') + 1);
-            if (!s.empty() && s.back() == '.') s.pop_back();
-            return s;
-        };
-        if (lo == -kInf && hi == kInf) return "expected a finite number";
-        if (hi == kInf) return "expected a number >= " + num(lo);
-        if (lo == -kInf) return "expected a number <= " + num(hi);
-        return "expected a number in [" + num(lo) + ", " + num(hi) + "]";
-    }
-
     const json& m_j;
-    std::string m_path;
-    const std::string& m_file;
+    jf::Where m_where;
 };
 
 Material parseMaterial(const Node& n) {
@@ -328,7 +295,9 @@ void parseEvent(const Node& n, Scenario& s) {
 }  // namespace
 
 Scenario parseScenario(const json& doc, const std::string& file) {
-    const Node root(doc, "", file);
+    const jf::Source source{file.empty() ? std::string("scenario") : file,
+                            &jf::raiseAs<ScenarioError>};
+    const Node root(doc, {source, ""});
     root.expectObject({"name", "description", "seed", "robot", "ground_truth", "world", "lidar",
                        "odometry", "imu", "tour", "events"});
     Scenario s;
@@ -357,13 +326,10 @@ Scenario parseScenario(const json& doc, const std::string& file) {
 Scenario loadScenario(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw ScenarioError(path, "", "cannot open scenario file");
-    json doc;
-    try {
-        doc = json::parse(in);
-    } catch (const json::exception& e) {  // syntax errors and numbers out of range (1e400)
-        throw ScenarioError(path, "", std::string("invalid JSON: ") + e.what());
-    }
-    return parseScenario(doc, path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    // Syntax errors (with their line) and numbers out of range (1e400) name the file.
+    return parseScenario(jf::parse(text.str(), {path, &jf::raiseAs<ScenarioError>}), path);
 }
 
 std::string findScenario(const std::string& nameOrPath,

@@ -18,8 +18,9 @@ namespace augmap {
 // A malformed or missing scenario: names the file and the JSON field at fault.
 class ScenarioError : public InputError {
 public:
-    // `field` is a JSON pointer such as "/world/obstacles/2/z" (empty for the whole file).
-    ScenarioError(std::string file, std::string field, const std::string& message);
+    // `field` is a JSON pointer such as "/world/obstacles/2/z" (empty for the whole file); line
+    // is 1-based (0: none).
+    ScenarioError(std::string file, std::string field, const std::string& message, int line = 0);
 };
 
 // Scenario files (JSON; lengths in metres, times in seconds, angles in degrees where the key
@@ -57,7 +58,7 @@ struct Scenario {
     TourConfig tour;
     std::vector<SlipEvent> slips;
     std::vector<MoveEvent> moves;
-    double robot_height = 0.8;              // m: obstacles starting below this block the robot
+    double robot_height = 0.8;  // m: obstacles starting below this block the robot
     double ground_truth_resolution = kDefaultResolution;  // m per cell of the ground-truth map
 };
 

@@ -8,6 +8,7 @@
 
 #include "io/edit_journal.h"
 #include "io/map_yaml.h"
+#include "io/session.h"
 #include "session_controller.h"
 #include "session_files.h"
 #include "snapshot_builder.h"
@@ -91,6 +92,43 @@ private slots:
     }
     // A pose set on a map 3 s old reaches the mapper as that old: carried forward by the
     // odometry the robot drove since, not applied as where it is now.
+    // Settings read with the engine's typed JSON reader: the legacy settings.keepout
+    // ([x, y, value] cells, files written before keepout had its own field) is read, and a bad
+    // settings field is an IoError naming the file and the field as a JSON pointer.
+    void sessionSettingsAreReadFieldByField() {
+        const std::string file = syntheticSession("legacy.augmap", 1e6, 1).toStdString();
+        Session s = loadSession(file);
+        s.keepout = EditLayer(s.edits.resolution());
+        s.settings["keepout"] = nlohmann::json::parse("[[5, 6, 100], [7, 8, 100]]");
+        saveSession(file, s);
+        const SessionFile f = readSessionFile(file, SourceSpec{});
+        QCOMPARE(f.session.keepout.size(), std::size_t(2));
+        QCOMPARE(int(f.session.keepout.get({7, 8})), 100);
+        const auto fieldOf = [&](const char* pointer, nlohmann::json value) -> std::string {
+            Session bad = s;
+            bad.settings[nlohmann::json::json_pointer(pointer)] = std::move(value);
+            saveSession(file, bad);
+            try {
+                readSessionFile(file, SourceSpec{});
+            } catch (const IoError& e) {
+                if (e.file() != file) return "wrong file: " + e.file().string();
+                return e.field();
+            }
+            return "(accepted)";
+        };
+        QCOMPARE(fieldOf("/keepout/1/0", "7"), std::string("/settings/keepout/1/0"));
+        QCOMPARE(fieldOf("/keepout/0", nlohmann::json::array({1, 2})),
+                 std::string("/settings/keepout/0"));
+        QCOMPARE(fieldOf("/stamp", "late"), std::string("/settings/stamp"));
+        QCOMPARE(fieldOf("/view", 3), std::string("/settings/view"));
+        QCOMPARE(fieldOf("/source/kind", "tape"), std::string("/settings/source/kind"));
+        QCOMPARE(fieldOf("/source/seed", -1), std::string("/settings/source/seed"));
+        Session none = s;
+        none.settings.erase("source");
+        saveSession(file, none);
+        QVERIFY_THROWS_EXCEPTION(IoError, readSessionFile(file, SourceSpec{}));
+    }
+
     void poseCorrectionCarriesTheShownMapsTime() {
         SessionController s;
         startLab(s);

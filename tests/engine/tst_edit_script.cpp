@@ -71,12 +71,12 @@ private slots:
             const char* text;
             const char* expect;
         } cases[] = {
-            {R"([1])", "script.json: expected a JSON object"},
+            {R"([1])", "script.json: the document must be an object, not array"},
             {R"({})", "script.json: /actions: is missing"},
-            {R"({"actions": {}})", "/actions: expected an array"},
-            {R"({"actions": [], "extra": 1})", "/extra: unknown key"},
+            {R"({"actions": {}})", "/actions: must be an array, not object"},
+            {R"({"actions": [], "extra": 1})", "/extra: unknown field"},
             {R"({"frame": "robot", "actions": []})", "/frame: expected \"world\" or \"map\""},
-            {R"({"actions": [3]})", "/actions/0: expected an object"},
+            {R"({"actions": [3]})", "/actions/0: must be an object, not number"},
             {R"({"actions": [{"tool": "line"}]})", "/actions/0/t: is missing"},
             {R"({"actions": [{"t": -1, "tool": "line"}]})", "/actions/0/t: must be >= 0"},
             {R"({"actions": [{"t": 1, "tool": "spray"}]})",
@@ -94,11 +94,11 @@ private slots:
             {R"({"actions": [{"t": 1, "tool": "revert", "polygon": [[0, 0], [1, 1]]}]})",
              "/actions/0/polygon: expected at least 3 points"},
             {R"({"actions": [{"t": 1, "tool": "brush", "at": [0, 0], "radius": 0.1, "size": 2}]})",
-             "/actions/0/size: unknown key"},
+             "/actions/0/size: unknown field"},
             {R"({"actions": [{"t": 1, "tool": "pose", "pose": [1, 2]}]})",
              "/actions/0/pose: expected [x, y, theta_deg]"},
             {R"({"actions": [{"t": 1, "tool": "line", "from": [0, 0], "to": [1, 1], "width": -1}]})",
-             "/actions/0/width: must be >= 0"},
+             "/actions/0/width: must be a number in [0, 10000], not -1"},
         };
         for (const auto& c : cases) {
             const QString msg = errorOf(c.text);
@@ -117,7 +117,20 @@ private slots:
             loadEditScript(bad);
         } catch (const EditScriptError& e) {
             QCOMPARE(e.file(), bad);
-            QVERIFY(QString(e.what()).contains("not valid JSON"));
+            QVERIFY(QString(e.what()).contains("invalid JSON"));
+        }
+        // A number no double holds: the file, the line and the field it is in.
+        const std::string huge = (dir / "huge.json").string();
+        std::ofstream(huge) << "{\"actions\": [\n {\"t\": 0, \"tool\": \"tile\", \"at\": [0, 0]},\n"
+                               " {\"t\": 1, \"tool\": \"brush\", \"at\": [0, 1e400]}]}";
+        try {
+            loadEditScript(huge);
+            QFAIL("1e400 accepted");
+        } catch (const EditScriptError& e) {
+            QCOMPARE(e.file(), huge);
+            QCOMPARE(e.field(), std::string("/actions/1/at/1"));
+            QCOMPARE(e.line(), 3);
+            QVERIFY2(QString(e.what()).contains("number overflow"), e.what());
         }
         QVERIFY_THROWS_EXCEPTION(EditScriptError, loadEditScript((dir / "none.json").string()));
         const std::string good = (dir / "good.json").string();

@@ -104,7 +104,7 @@ private slots:
         QVERIFY_ERROR(message("1", "1", "[0]", "0.05", R"({"x":0,"y":0,"z":0,"w":2})"),
                       "not a unit quaternion");
         QVERIFY_ERROR(message("1", "1", "[0]", "0.05", R"({"x":0,"y":0,"z":0})"),
-                      "info.origin.orientation.w is missing");
+                      "/info/origin/orientation/w: is missing");
     }
     void malformedJsonNamesThePosition() {
         const std::string text = "{\n  \"info\": {\n    \"width\": ,\n  }\n}";
@@ -122,44 +122,46 @@ private slots:
         QVERIFY_ERROR("[1,2,3]", "the document must be an object");
     }
     void missingAndMistypedFields() {
-        QVERIFY_ERROR(R"({"data":[]})", "info is missing");
+        QVERIFY_ERROR(R"({"data":[]})", "/info: is missing");
         QVERIFY_ERROR(
             R"({"info":{"resolution":1,"height":1,"origin":{"position":{"x":0,"y":0}}},"data":[0]})",
-            "info.width is missing");
+            "/info/width: is missing");
         QVERIFY_ERROR(
             R"({"info":{"resolution":1,"width":1,"height":1,"origin":{"position":{"x":0}}},"data":[0]})",
-            "info.origin.position.y is missing");
+            "/info/origin/position/y: is missing");
         QVERIFY_ERROR(
             R"({"info":{"resolution":1,"width":1,"height":1,"origin":{"position":{"x":0,"y":0}}}})",
-            "data is missing");
-        QVERIFY_ERROR(message("1", "1", R"("AA==")"), "data must be an array of int8, not string");
-        QVERIFY_ERROR(message("\"3\"", "1", "[0,0,0]"), "info.width must be a whole number");
-        QVERIFY_ERROR(message("1.5", "1", "[0]"), "info.width must be a whole number");
-        QVERIFY_ERROR(message("1", "1", "[0]", "\"fine\""), "info.resolution must be a number");
-        QVERIFY_ERROR(message("1", "1", "[0]", "0"), "info.resolution must be a positive number");
+            "/data: is missing");
+        QVERIFY_ERROR(message("1", "1", R"("AA==")"),
+                      "/data: must be an array of int8, not string");
+        QVERIFY_ERROR(message("\"3\"", "1", "[0,0,0]"), "/info/width: must be a whole number");
+        QVERIFY_ERROR(message("1.5", "1", "[0]"), "/info/width: must be a whole number");
+        QVERIFY_ERROR(message("1", "1", "[0]", "\"fine\""), "/info/resolution: must be a number");
+        QVERIFY_ERROR(message("1", "1", "[0]", "0"), "/info/resolution: must be a positive number");
         QVERIFY_ERROR(message("1", "1", "[0]", "-0.05"),
-                      "info.resolution must be a positive number");
+                      "/info/resolution: must be a positive number");
     }
     void sizeChecks() {
         QVERIFY_ERROR(message("3", "2", "[0,0,0,0,0]"),
-                      "data has 5 values but width x height = 3 x 2 = 6");
-        QVERIFY_ERROR(message("-3", "2", "[]"), "info.width must be a whole number in 0..");
-        QVERIFY_ERROR(message("4294967296", "2", "[]"), "info.width must be a whole number in 0..");
+                      "/data: has 5 values but width x height = 3 x 2 = 6");
+        QVERIFY_ERROR(message("-3", "2", "[]"), "/info/width: must be a whole number in 0..");
+        QVERIFY_ERROR(message("4294967296", "2", "[]"),
+                      "/info/width: must be a whole number in 0..");
         // Each side fits in 32 bits but is beyond the largest side any grid may have.
         QVERIFY_ERROR(message("2147483647", "2147483647", "[]"),
-                      "info.width must be a whole number in 0..16777216");
+                      "/info/width: must be a whole number in 0..16777216");
         // Each side is allowed, the product exceeds the limit.
         QVERIFY_ERROR(message("16777216", "16777216", "[]"), "exceeds the limit of 100000000");
         QVERIFY_ERROR(message("20000", "10000", "[]"), "exceeds the limit");
     }
     void dataValues() {
-        QVERIFY_ERROR(message("2", "1", "[0,128]"), "data[1] = 128 is outside the int8 range");
-        QVERIFY_ERROR(message("2", "1", "[-129,0]"), "data[0] = -129 is outside the int8 range");
-        QVERIFY_ERROR(message("2", "1", "[0,1.5]"), "data[1] = 1.5 is not an integer");
+        QVERIFY_ERROR(message("2", "1", "[0,128]"), "/data/1: 128 is outside the int8 range");
+        QVERIFY_ERROR(message("2", "1", "[-129,0]"), "/data/0: -129 is outside the int8 range");
+        QVERIFY_ERROR(message("2", "1", "[0,1.5]"), "/data/1: 1.5 is not an integer");
         QVERIFY_ERROR(message("2", "1", "[0,\"5\"]"),
-                      "data[1] must be an integer -128..127, not a string");
+                      "/data/1: must be an integer -128..127, not a string");
         QVERIFY_ERROR(message("2", "1", "[0,[5]]"),
-                      "data[1] must be an integer -128..127, not an array");
+                      "/data/1: must be an integer -128..127, not an array");
         QVERIFY_ERROR(message("2", "1", "[0,null]"), "not null");
         // A whole number written as a float is a whole number.
         QCOMPARE(gridMessageFromJson(message("2", "1", "[0,100.0]")).grid.at(1, 0),

@@ -247,7 +247,7 @@ private slots:
                     "origin":{"position":{"x":0,"y":0}}},"data":[]})",
                                 "z.json");
                         }),
-                        "z.json: info.height");
+                        "z.json: /info/height");
     }
 
     // 8. Map images: devices and FIFOs are refused at once, and a header claiming a huge image

@@ -192,7 +192,7 @@ private slots:
         }
     }
 
-    // A bad source spec (a session's settings.source, the journal's source) is an InputError
+    // A bad source spec (a session's /settings/source, the journal's source) is an InputError
     // naming the field, like every other bad input; nlohmann's type errors do not escape.
     void badSourceSpecIsAnInputErrorNamingTheField() {
         const nlohmann::json good = sourceSpecToJson(SourceSpec{});
@@ -207,19 +207,31 @@ private slots:
         };
         nlohmann::json j = good;
         j["kind"] = "tape";
-        QCOMPARE(fieldOf(j), std::string("source.kind"));
+        QCOMPARE(fieldOf(j), std::string("/kind"));
         j = good;
         j["mapper"] = "slam";
-        QCOMPARE(fieldOf(j), std::string("source.mapper"));
+        QCOMPARE(fieldOf(j), std::string("/mapper"));
         j = good;
         j["particles"] = 0;
-        QCOMPARE(fieldOf(j), std::string("source.particles"));
+        QCOMPARE(fieldOf(j), std::string("/particles"));
         j = good;
         j.erase("location");
-        QCOMPARE(fieldOf(j), std::string("source.location"));
+        QCOMPARE(fieldOf(j), std::string("/location"));
         j = good;
-        j["seed"] = "one";  // a type error inside nlohmann
-        QCOMPARE(fieldOf(j), std::string("source"));
+        j["seed"] = "one";  // a wrong type
+        QCOMPARE(fieldOf(j), std::string("/seed"));
+        j = good;
+        j["seed"] = -1;
+        QCOMPARE(fieldOf(j), std::string("/seed"));
+        j = good;
+        j["particles"] = 1.5;  // not a whole number
+        QCOMPARE(fieldOf(j), std::string("/particles"));
+        j = good;
+        j["params"] = {{"minimumScore", "high"}};
+        QCOMPARE(fieldOf(j), std::string("/params/minimumScore"));
+        j = good;
+        j["threads"] = -2;
+        QCOMPARE(fieldOf(j), std::string("/threads"));
         QCOMPARE(fieldOf(good), std::string("(accepted)"));
     }
 };

@@ -407,7 +407,7 @@ private slots:
 
         d = minimalDoc();
         d.erase("tour");
-        QCOMPARE(scenarioErrorOf(d, &field), QString("bad.json: /tour: missing required field"));
+        QCOMPARE(scenarioErrorOf(d, &field), QString("bad.json: /tour: is missing"));
 
         d = minimalDoc();
         d["world"]["obstacles"] = nlohmann::json::parse(R"([{"box": {"center": [1, 1],
