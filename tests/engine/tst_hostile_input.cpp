@@ -149,10 +149,10 @@ private slots:
         };
         VERIFY_CONTAINS(
             errorOf<IoError>([&] { gridMessageFromJson(grid("1e300", "0.05"), "u.json"); }),
-            "u.json: info origin");
+            "u.json: /info: origin");
         VERIFY_CONTAINS(
             errorOf<IoError>([&] { gridMessageFromJson(grid("0", "1e-300"), "u.json"); }),
-            "u.json: info resolution");
+            "u.json: /info: resolution");
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                                  OccupancyGrid(GridInfo{0.05, 1e300, 0, 1, 1}));
     }

@@ -67,7 +67,7 @@ private slots:
         QVERIFY_ERROR("{}", "is not an augmap session");
         json j = good;
         j["version"] = kSessionFormatVersion + 1;
-        QVERIFY_ERROR(j.dump(), "version 2 is newer than this augmap reads");
+        QVERIFY_ERROR(j.dump(), "/version: 2 is newer than this augmap reads");
         j = good;
         j.erase("trajectory");
         QVERIFY_ERROR(j.dump(), "/trajectory: is missing");
