@@ -106,10 +106,10 @@ private slots:
         // Hostile geometry and numbers (issue 14): refused naming the file, never "0 edited".
         QByteArray far = ok;
         far.replace("\"x\":-1.0", "\"x\":1e300");
-        QTest::newRow("origin 1e300") << ok << far << "u.json: info origin";
+        QTest::newRow("origin 1e300") << ok << far << "u.json: /info: origin";
         QByteArray fine = ok;
         fine.replace("\"resolution\":0.05", "\"resolution\":1e-300");
-        QTest::newRow("resolution 1e-300") << fine << ok << "g.json: info resolution";
+        QTest::newRow("resolution 1e-300") << fine << ok << "g.json: /info: resolution";
         QByteArray huge = ok;
         huge.replace("\"x\":-1.0", "\"x\":1e400");
         QTest::newRow("number 1e400") << ok << huge << "u.json";
