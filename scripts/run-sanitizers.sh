@@ -86,10 +86,12 @@ for stage in "${stages[@]}"; do
     case $stage in
     asan)
         configure build-asan -DAUGMAP_BUILD_FUZZERS=ON -DAUGMAP_FUZZ_SECONDS="$fuzz_seconds"
+        # The layering probes (tests/layering) compile headers, they run no engine code.
         if [[ $ASAN_LABELS == all ]]; then
-            sel=(-LE "bench|packaging|memcheck|fuzz")
+            sel=(-LE "bench|packaging|memcheck|fuzz" -E "^engine_(layering|internal_headers)$")
         else
-            sel=(-L "$ASAN_LABELS" -LE "bench|packaging|memcheck|fuzz")
+            sel=(-L "$ASAN_LABELS" -LE "bench|packaging|memcheck|fuzz"
+                -E "^engine_(layering|internal_headers)$")
         fi
         # shellcheck disable=SC2046
         cmake --build build-asan -j"$jobs" --target $(test_targets build-asan "${sel[@]}")
