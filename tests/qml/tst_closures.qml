@@ -115,12 +115,5 @@ Item {
             compare(requested.count, 1);
             compare(removal.count, 0);
         }
-
-        function test_toolKeyC() {
-            grid.tool = TileGridItem.Pan;
-            grid.forceActiveFocus();
-            keyClick(Qt.Key_C);
-            compare(grid.tool, TileGridItem.Closure);
-        }
     }
 }

@@ -110,7 +110,7 @@ Item {
                            [a.lineTool, "lineTool"], [a.rectTool, "rectTool"],
                            [a.eraseTool, "eraseTool"], [a.revertTool, "revertTool"],
                            [a.keepoutTool, "keepoutTool"], [a.poseTool, "poseTool"],
-                           [a.panTool, "panTool"]];
+                           [a.panTool, "panTool"], [a.closureTool, "closureTool"]];
             grid.forceActiveFocus();
             for (const [action, name] of tools) {
                 const key = String(action.shortcut);
