@@ -26,10 +26,20 @@ if (!CLI) {
 }
 
 const children = new Set();
-process.on('exit', () => { for (const c of children) c.kill('SIGKILL'); });
+// Scratch folders go when the test passes; a failed test keeps them and names them.
+const tempDirs = new Set();
+process.on('exit', (code) => {
+  for (const c of children) c.kill('SIGKILL');
+  for (const d of tempDirs) {
+    if (code === 0) fs.rmSync(d, { recursive: true, force: true });
+    else console.error('kept for inspection: ' + d);
+  }
+});
 
 function tempDir(name) {
-  return fs.mkdtempSync(path.join(os.tmpdir(), 'augmap-rosbridge-' + name + '-'));
+  const d = fs.mkdtempSync(path.join(os.tmpdir(), 'augmap-rosbridge-' + name + '-'));
+  tempDirs.add(d);
+  return d;
 }
 
 // Starts `augmap-cli run ARGS`; resolves with {proc, port, url, stderr()} once it listens
