@@ -103,6 +103,10 @@ void RunControl::setMapperName(const QString& name) {
     emit stateChanged();
 }
 
+bool RunControl::runTakesClosures() const {
+    return mapperKindFromName(m_run_mapper.toStdString()) == SourceSpec::MapperKind::Graph;
+}
+
 QStringList RunControl::mapperNames() const {
     QStringList names;
     for (const SourceSpec::MapperKind k : mapperKinds())

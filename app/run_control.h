@@ -32,6 +32,8 @@ class RunControl : public QObject {
     Q_PROPERTY(QStringList mapperNames READ mapperNames CONSTANT)
     // The mapper of the current run ("" before the first run).
     Q_PROPERTY(QString runMapperName READ runMapperName NOTIFY stateChanged)
+    // The current run's mapper keeps a graph the operator can add loop closures to.
+    Q_PROPERTY(bool runTakesClosures READ runTakesClosures NOTIFY stateChanged)
 
 public:
     explicit RunControl(QObject* parent = nullptr);
@@ -49,6 +51,7 @@ public:
     SourceSpec::MapperKind mapper() const { return m_mapper; }
     QStringList mapperNames() const;
     QString runMapperName() const { return m_run_mapper; }
+    bool runTakesClosures() const;
     // The mapper kind `name` for the operator ("particle filter", "pose graph"...; the engine's
     // mapperKindLabel), translated; the name itself when unknown.
     Q_INVOKABLE QString mapperLabel(const QString& name) const;

@@ -49,7 +49,7 @@ ToolBar {
         }
         Field { name: qsTr("Particles"); value: panel.status.particles; widest: "0000" }
         Field {
-            visible: panel.session.run.runMapperName === "graph"
+            visible: panel.session.run.runTakesClosures
             name: qsTr("Closures")
             value: qsTr("%1 (%2 mine)").arg(panel.status.closures).arg(panel.status.manualClosures)
             widest: "0000 (000 mine)"

@@ -91,7 +91,7 @@ ToolBar {
         IconButton { objectName: "measureTool"; action: bar.acts.measureTool
                      tip: bar.acts.tip(qsTr("Measure: drag to measure a distance and its direction"), action) }
         IconButton { objectName: "closureTool"; action: bar.acts.closureTool
-                     visible: bar.session.run.runMapperName === "graph"
+                     visible: bar.session.run.runTakesClosures
                      tip: bar.acts.tip(qsTr("Loop closure (graph mapper): drag a place of the path onto where it belongs; click a closure line to remove it"), action) }
         ComboBox {
             id: brushBox

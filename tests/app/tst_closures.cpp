@@ -86,6 +86,7 @@ private slots:
         const MapSnapshotPtr before = s.latestSnapshot();
         QVERIFY(before->closures.empty());
         QCOMPARE(s.status()->closures(), 0);
+        QVERIFY(s.run()->runTakesClosures());  // the Closure tool and the health field show
         const std::vector<TimedPose>& path = *before->trajectory;
         const TimedPose end = path.back();
         // The first-lap pose nearest to where the end should be: the drive started at (1, 1)
@@ -194,6 +195,7 @@ private slots:
         s.run()->setSpeed(0);
         s.startScenario(QStringLiteral("lab"));
         QTRY_VERIFY_WITH_TIMEOUT(s.status()->mapUpdates() >= 2, 30000);
+        QVERIFY(!s.run()->runTakesClosures());  // no Closure tool on the toolbar
         QSignalSpy errors(&s, &SessionController::errorOccurred);
         QVERIFY(!s.addClosure(1.0, 0, 0, 0, 1, 0, 0));
         QVERIFY(!s.removeClosure(1));

@@ -99,7 +99,9 @@ field() { dpkg-deb -f "$DEB" "$1"; }
 DEPENDS=$(field Depends)
 echo "   Depends: $DEPENDS"
 dep_names=$(echo "$DEPENDS" | tr ',|' '\n\n' | sed 's/(.*)//; s/[[:space:]]//g' | grep -v '^$' | sort -u)
-has_dep() { echo "$dep_names" | grep -qxF "$1"; }
+# A here-string, not `echo | grep -q`: grep -q stops at the first match, and under pipefail the
+# echo's SIGPIPE on the lines after it failed the check now and then (once in CI, 2026-12-18).
+has_dep() { grep -qxF "$1" <<<"$dep_names"; }
 # Found by CPACK_DEBIAN_PACKAGE_SHLIBDEPS from the binaries' libraries.
 for lib in libqt6core6 libqt6gui6 libqt6qml6 libqt6quick6 libc6 libstdc++6; do
     has_dep "$lib" || check_fail "Depends lacks $lib (is CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON?)"
@@ -154,13 +156,13 @@ ROOT=$WORK/root
 step "dpkg-deb -x into $ROOT"
 dpkg-deb -x "$DEB" "$ROOT"
 for b in augmap augmap-cli; do
-    file -b "$ROOT/usr/bin/$b" | grep -q '^ELF' || check_fail "$ROOT/usr/bin/$b is not an ELF executable"
+    grep -q '^ELF' <<<"$(file -b "$ROOT/usr/bin/$b")" || check_fail "$ROOT/usr/bin/$b is not an ELF executable"
     runpath=$(readelf -d "$ROOT/usr/bin/$b" | grep -E 'R(UN)?PATH' || true)
     case "$runpath" in *"$BUILD"* | *"$SRC"*)
         check_fail "/usr/bin/$b has a build-tree RUNPATH: $runpath" ;;
     esac
 done
-file -b "$ROOT/usr/share/icons/hicolor/256x256/apps/augmap.png" | grep -q 'PNG image data, 256 x 256' ||
+grep -q 'PNG image data, 256 x 256' <<<"$(file -b "$ROOT/usr/share/icons/hicolor/256x256/apps/augmap.png")" ||
     check_fail "augmap.png is not a 256 x 256 PNG: $(file -b "$ROOT/usr/share/icons/hicolor/256x256/apps/augmap.png")"
 desktop-file-validate "$ROOT/usr/share/applications/augmap.desktop" >"$WORK/desktop.log" 2>&1 &&
     [ ! -s "$WORK/desktop.log" ] ||
