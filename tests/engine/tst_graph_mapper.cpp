@@ -429,6 +429,47 @@ private slots:
         QCOMPARE(still, std::size_t(0));
     }
 
+    void gAfterAClosureEqualsAFullRedraw() {
+        // Issue 13: after an optimisation only the nodes that moved are redrawn (taken out at
+        // the pose they were drawn at, drawn at the new one). With the redraw thresholds at 0
+        // every moved node is redrawn, so the incrementally kept G must equal G drawn from
+        // scratch from the optimised nodes, cell for cell; a stale copy of a moved scan (old
+        // contribution not removed, or only tiles under the new pose rebuilt) breaks it.
+        const Sim& sc = ringSim(-5.0);
+        GraphParams p = chained();
+        p.redraw_translation = 0.0;
+        p.redraw_rotation = 0.0;
+        GraphMapper m{p};
+        const Run r = runRing(m, sc);
+        const std::vector<TimedPose> before = m.nodes();
+        (void)m.map();  // the cache the next render() updates tile by tile
+        const std::size_t k = m.nodeCount() - 1;
+        QVERIFY(m.addManualClosure(k, trueNodePose(m, r, k)));
+        QVERIFY(maxNodeShift(m.nodes(), before) > 1.0);  // the closure moves the far nodes
+        const OccupancyGrid inc = m.map();
+        GraphMap full(p.resolution, p.occ_thresh);
+        const std::vector<TimedPose> nodes = m.nodes();
+        for (std::size_t i = 0; i < nodes.size(); ++i) full.draw(m.nodeScan(i), nodes[i].pose, +1);
+        const OccupancyGrid ref = full.render();
+        const GridInfo& gi = inc.info();
+        std::size_t differ = 0, known = 0;
+        for (std::size_t i = 0; i < inc.data().size(); ++i) {
+            const CellIndex c = gi.cellAt(i);
+            const double x = gi.cellCenterX(c.x), y = gi.cellCenterY(c.y);
+            const CellIndex rc = ref.info().worldToCell(x, y);
+            const std::int8_t want = ref.info().contains(rc) ? ref.at(rc) : kUnknown;
+            differ += inc.data()[i] != want;
+            known += want != kUnknown;
+        }
+        // Every cell the full redraw knows lies inside the incremental map's extent.
+        std::size_t ref_known = 0;
+        for (std::int8_t v : ref.data()) ref_known += v != kUnknown;
+        qInfo("G after the closure: %zu cells differ from a full redraw (%zu known)", differ,
+              known);
+        QCOMPARE(known, ref_known);
+        QCOMPARE(differ, std::size_t(0));
+    }
+
     void handClosureFixesTooLittleOverlap() {
         // The drive stops 5 m short of the start, 4 m of sensor range: too little overlap for
         // the automatic search (its match cannot reach loop_min_score). The operator, who knows

@@ -58,6 +58,8 @@ public:
     std::optional<std::size_t> nodeAt(double stamp) const;
     // The node's scan points (robot frame), for drawing a scan being dragged.
     const std::vector<Point2>& nodePoints(std::size_t node) const { return m_scans.at(node).match; }
+    // The node's whole scan as G draws it (robot frame), for checking G against a redraw.
+    const NodeScan& nodeScan(std::size_t node) const { return m_scans.at(node); }
     // Every closure kept so far (disabled ones included, flagged), with current poses.
     std::vector<LoopClosure> closures() const;
     std::vector<LoopClosure> loopClosures() const override { return closures(); }
